@@ -14,6 +14,7 @@ option(SWARMNET_WERROR "Treat compiler warnings as errors" OFF)
 option(SWARMNET_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
 option(SWARMNET_BUILD_TESTS "Build the tests" ON)
 option(SWARMNET_BUILD_EXAMPLES "Build the example scripts" ON)
+option(SWARMNET_BUILD_APPS "Build the swarmnet command (apps/)" ON)
 
 if(SWARMNET_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -28,7 +29,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(sim-core)
-foreach(module wifi routing mobility control)
+# In dependency order: each module links only modules listed before it
+# (tests/architecture checks the includes against the same order).
+foreach(module wifi routing mobility control swarm experiment)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
@@ -41,6 +44,9 @@ set_target_properties(swarmnet_swarmnet PROPERTIES EXPORT_NAME swarmnet)
 target_link_libraries(swarmnet_swarmnet INTERFACE ${SWARMNET_MODULE_TARGETS})
 install(TARGETS swarmnet_swarmnet EXPORT swarmnetTargets)
 
+if(SWARMNET_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
 if(SWARMNET_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -1,3 +1,5 @@
-# control: the potential-field controller of the paper's Algorithms 1 and 2,
-# the world it steers in, and the knowledge exchange between vehicles.
-swarmnet_module(control DEPS swarmnet::core swarmnet::mobility swarmnet::wifi swarmnet::routing Eigen3::Eigen)
+# control: the potential-field controller's algorithms -- potential terms,
+# gradient step, the world a vehicle senses, its knowledge and the knowledge
+# message format. Pure computation on sim-core's geometry and clock: no
+# network stack (the binding to a node's stack is the swarm module).
+swarmnet_module(control DEPS swarmnet::core Eigen3::Eigen)

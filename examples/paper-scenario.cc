@@ -6,34 +6,42 @@
 //
 //   paper-scenario --figure=2                 # Fig. 2: Algorithm 1
 //   paper-scenario --figure=4 --exchange=inband --csv=out
+//   paper-scenario --figure=2 --db=results.db    # then: swarmnet plot results.db
 //
 // --figure picks the paper's variant (3: larger obstacles, 4: Algorithm 2,
 // 5: target change at snapshot 20); --algorithm overrides the figure's
 // algorithm. Settings the paper does not give are in
-// control/src/paper-scenario.cc and docs/REPRODUCTION.md.
+// experiment/src/paper-scenario.cc and docs/REPRODUCTION.md. --db records the
+// run into a results database, as `swarmnet run` does (docs/RESULTS.md): the
+// way a script joins the SQLite workflow.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
 
-#include "swarmnet/control/swarm-runner.h"
 #include "swarmnet/core/command-line.h"
+#include "swarmnet/experiment/results/results-db.h"
+#include "swarmnet/experiment/scenario/scenario-run.h"
+#include "swarmnet/experiment/swarm-simulation.h"
+#include "swarmnet/experiment/version.h"
 
 using namespace swarmnet;
 
 int main(int argc, char** argv) {
   int64_t figure = 2, algorithm = 0;
-  std::string exchange = "ideal", csv, pcap;
+  std::string exchange = "ideal", csv, pcap, db;
   double duration = 0;
   uint64_t seed = 1, run = 1;
   CommandLine cmd("the paper's closed-loop swarm scenario (Figs. 2-5)");
   cmd.Add("figure", "paper figure to reproduce: 2, 3, 4 or 5", figure);
   cmd.Add("algorithm", "1 (local sensing) or 2 (collaborative); 0 = the figure's", algorithm);
-  cmd.AddChoice("exchange", "Algorithm 2 knowledge exchange", exchange, {"ideal", "inband"});
+  cmd.AddChoice("exchange", "Algorithm 2 knowledge exchange", exchange,
+                EnumChoices<ExchangeMode>());
   cmd.Add("duration", "time limit in seconds (0 = the figure's)", duration);
   cmd.Add("csv", "write DIR/throughput.csv and DIR/trajectories.csv", csv);
   cmd.Add("pcap", "write one pcap file per node into DIR", pcap);
+  cmd.Add("db", "record the run into this results database (created if missing)", db);
   cmd.Add("seed", "global random seed", seed);
   cmd.Add("run", "run (replication) number", run);
   cmd.Parse(argc, argv);
@@ -47,16 +55,28 @@ int main(int argc, char** argv) {
 
   SwarmScenario sc = PaperScenario(static_cast<int>(figure));
   if (algorithm != 0) sc.algorithm = static_cast<int>(algorithm);
-  sc.exchange = exchange == "inband" ? ExchangeMode::kInband : ExchangeMode::kIdeal;
+  sc.exchange = *ParseEnum<ExchangeMode>(exchange);
   if (duration > 0) sc.duration = duration;
   sc.seed = seed;
   sc.run = run;
   sc.pcap_dir = pcap;
   SwarmResult r;
+  const std::string started = results::UtcNowIso8601();
   try {
     r = RunSwarmScenario(sc);
   } catch (const std::invalid_argument& e) {
     return fail(e.what());
+  }
+  if (!db.empty()) {
+    results::RunRecord rec = scenario::ToRunRecord(sc, r, "fig" + std::to_string(figure));
+    rec.started_at = started;
+    try {
+      results::ResultsDb out(db, SwarmnetVersion());
+      std::fprintf(stderr, "recorded as run_id %lld in %s\n",
+                   static_cast<long long>(out.WriteRun(rec, "", "")), db.c_str());
+    } catch (const std::exception& e) {
+      return fail("--db " + db + ": " + e.what());
+    }
   }
 
   std::printf("# figure %lld, algorithm %d (%s exchange), seed %llu run %llu\n",

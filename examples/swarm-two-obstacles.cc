@@ -9,10 +9,9 @@
 //
 //   swarm-two-obstacles --algorithm=2 --exchange=inband
 #include <cstdio>
+#include <memory>
 #include <string>
 
-#include "swarmnet/control/controller-helper.h"
-#include "swarmnet/control/swarm-controller.h"
 #include "swarmnet/control/world.h"
 #include "swarmnet/core/command-line.h"
 #include "swarmnet/core/simulation.h"
@@ -21,18 +20,24 @@
 #include "swarmnet/routing/helper/dsr-helper.h"
 #include "swarmnet/routing/helper/internet-stack-helper.h"
 #include "swarmnet/routing/stats/flow-monitor.h"
+#include "swarmnet/swarm/controller-helper.h"
+#include "swarmnet/swarm/ideal-exchange.h"
+#include "swarmnet/swarm/inband-exchange.h"
+#include "swarmnet/swarm/swarm-controller.h"
+#include "swarmnet/wifi/channel/wifi-link-budget.h"
 #include "swarmnet/wifi/helper/wifi-helper.h"
 
 using namespace swarmnet;
 
 int main(int argc, char** argv) {
   int64_t algorithm = 1;
-  std::string exchange = "ideal";
+  std::string exchange_name = "ideal";
   double duration = 80, rate_bps = 200e3;
   uint64_t seed = 1, run = 1;
   CommandLine cmd("three vehicles, two obstacles, one UDP flow, closed loop");
   cmd.Add("algorithm", "1 (local sensing) or 2 (collaborative)", algorithm);
-  cmd.AddChoice("exchange", "Algorithm 2 knowledge exchange", exchange, {"ideal", "inband"});
+  cmd.AddChoice("exchange", "Algorithm 2 knowledge exchange", exchange_name,
+                EnumChoices<ExchangeMode>());
   cmd.Add("duration", "time limit (s)", duration);
   cmd.Add("rate", "UDP payload bit rate of the flow (bit/s)", rate_bps);
   cmd.Add("seed", "global random seed", seed);
@@ -67,13 +72,21 @@ int main(int argc, char** argv) {
   DsrHelper{}.Install(vehicles);
 
   // The controller (Algorithm 1 or 2) on every vehicle.
+  // Knowledge travels either over the paper's ideal control channel (every
+  // link that would decode a 1 Mbit/s control frame) or in band, as UDP
+  // broadcasts through the same stack as the data.
   SwarmControllerConfig cc;
   cc.algorithm = static_cast<int>(algorithm);
-  cc.exchange = exchange == "inband" ? ExchangeMode::kInband : ExchangeMode::kIdeal;
-  cc.control_mode = FindMode(WifiStandard::k80211b, 1);
   cc.escape.enabled = true;
   cc.time_limit = Seconds(duration);
-  SwarmController& controller = sim.Make<SwarmController>(sim, world, cc);
+  WifiLinkBudget control_link(*FindMode(WifiStandard::k80211b, 1));
+  std::unique_ptr<KnowledgeExchange> exchange;
+  if (exchange_name == "inband") {
+    exchange = std::make_unique<InbandExchange>(InbandExchangeConfig{});
+  } else {
+    exchange = std::make_unique<IdealExchange>(IdealExchangeConfig{.link_budget = &control_link});
+  }
+  SwarmController& controller = sim.Make<SwarmController>(sim, world, cc, std::move(exchange));
   ControllerHelper{}.Install(controller, vehicles);
   controller.target_reached.Connect([&](uint32_t v) {
     std::printf("t=%5.1f s  vehicle %u reached the target\n", sim.Now().Seconds(), v);

@@ -7,6 +7,7 @@ target_include_directories(swarmnet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_D
 # One GoogleTest program per module: tests/<module>/*-test.cc.
 function(swarmnet_module_tests module target)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*-test.cc)
+  list(FILTER srcs EXCLUDE REGEX "sweep-mpi-test\\.cc$")  # its own main, under mpiexec
   if(NOT srcs)
     return()
   endif()
@@ -20,11 +21,17 @@ function(swarmnet_module_tests module target)
 endfunction()
 
 swarmnet_module_tests(core swarmnet::core)
-foreach(module wifi routing mobility control)
+foreach(module wifi routing mobility control swarm experiment)
   if(TARGET swarmnet::${module})
     swarmnet_module_tests(${module} swarmnet::${module})
   endif()
 endforeach()
+# The closed-loop controller tests build whole stacks with SwarmSimulation.
+target_link_libraries(swarmnet-swarm-tests PRIVATE swarmnet::experiment)
+# Tests may look at a module's internals (schema, MPI protocol).
+target_include_directories(swarmnet-experiment-tests PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
+target_compile_definitions(swarmnet-experiment-tests PRIVATE
+  SWARMNET_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/examples/scenarios")
 
 # Example scripts: exit codes of the command-line contract.
 if(SWARMNET_BUILD_EXAMPLES)
@@ -122,9 +129,9 @@ if(SWARMNET_BUILD_EXAMPLES)
       -DMATCH=5.5 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect-exit.cmake)
 endif()
 
-# The swarmnet command-line program (examples/swarmnet): runs the binary and
+# The swarmnet command-line program (apps/swarmnet): runs the binary and
 # checks its JSON against independently computed numbers and its exit codes.
-if(SWARMNET_BUILD_EXAMPLES AND TARGET swarmnet)
+if(TARGET swarmnet)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(swarmnet-cli-tests cli/swarmnet-link-test.cc)
   target_link_libraries(swarmnet-cli-tests PRIVATE nlohmann_json::nlohmann_json
@@ -160,29 +167,17 @@ if(NOT SWARMNET_SANITIZE)
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test -DCXX=${CMAKE_CXX_COMPILER}
       -DEXAMPLE_SOURCE=${CMAKE_SOURCE_DIR}/examples/paper-scenario.cc
-      "-DEXAMPLE_ARGS=--figure=2;--duration=5" "-DEXAMPLE_MATCH=flow1 0->3 tx=[1-9]"
+      "-DEXAMPLE_ARGS=--figure=2;--duration=5;--db=${CMAKE_CURRENT_BINARY_DIR}/install-test/fig2.db"
+      "-DEXAMPLE_MATCH=flow1 0->3 tx=[1-9]" -DPLOT_DB=${CMAKE_CURRENT_BINARY_DIR}/install-test/fig2.db
       -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
   set_tests_properties(install.out-of-tree-script PROPERTIES LABELS install TIMEOUT 600)
 endif()
 
-# The swarmnet program's internals (examples/swarmnet: results database,
-# sweeps, scenario files) and the program end to end.
-if(SWARMNET_BUILD_EXAMPLES AND TARGET swarmnet_cli)
-  file(GLOB results_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/results/*-test.cc
-    ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*-test.cc)
-  list(FILTER results_test_sources EXCLUDE REGEX "sweep-mpi-test\\.cc$")
-  add_executable(swarmnet-results-tests ${results_test_sources})
-  target_link_libraries(swarmnet-results-tests PRIVATE swarmnet_cli GTest::gtest GTest::gtest_main)
-  target_include_directories(swarmnet-results-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/results)
-  target_compile_definitions(swarmnet-results-tests PRIVATE
-    SWARMNET_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/examples/scenarios")
-  swarmnet_warnings(swarmnet-results-tests)
-  gtest_discover_tests(swarmnet-results-tests TEST_PREFIX "results." DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS results)
-
-  if(CMAKE_C_COMPILER)
-    enable_language(C)  # FindMPI's C probe (see examples/swarmnet/CMakeLists.txt)
-    find_package(MPI COMPONENTS C QUIET)
+# The swarmnet program end to end, and the experiment library under MPI.
+if(TARGET swarmnet)
+  if(SWARMNET_HAVE_MPI)
+    enable_language(C)  # FindMPI's C probe (see experiment/CMakeLists.txt)
+    find_package(MPI COMPONENTS C REQUIRED)
   endif()
   # Open MPI itself leaks at MPI_Finalize (its MCA components, loaded with
   # dlopen, so LeakSanitizer cannot even name them for a suppression file):
@@ -192,10 +187,14 @@ if(SWARMNET_BUILD_EXAMPLES AND TARGET swarmnet_cli)
   if(SWARMNET_SANITIZE)
     list(APPEND mpi_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
-  if(MPI_C_FOUND)
-    add_executable(swarmnet-sweep-mpi-test results/sweep-mpi-test.cc)
-    target_link_libraries(swarmnet-sweep-mpi-test PRIVATE swarmnet_cli GTest::gtest)
-    target_include_directories(swarmnet-sweep-mpi-test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/results)
+  if(SWARMNET_HAVE_MPI)
+    add_executable(swarmnet-sweep-mpi-test experiment/sweep-mpi-test.cc)
+    target_link_libraries(swarmnet-sweep-mpi-test PRIVATE swarmnet::experiment MPI::MPI_C
+      GTest::gtest)
+    target_include_directories(swarmnet-sweep-mpi-test PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src
+      ${CMAKE_CURRENT_SOURCE_DIR}/experiment)
+    target_compile_definitions(swarmnet-sweep-mpi-test PRIVATE SWARMNET_HAVE_MPI=1
+      OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
     swarmnet_warnings(swarmnet-sweep-mpi-test)
     add_test(NAME mpi.sweep COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
       $<TARGET_FILE:swarmnet-sweep-mpi-test>)
@@ -204,7 +203,7 @@ if(SWARMNET_BUILD_EXAMPLES AND TARGET swarmnet_cli)
   endif()
 
   # kill -9 in the middle of `swarmnet sweep`, then resume.
-  add_test(NAME sweep.kill-resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/results/kill-resume.sh
+  add_test(NAME sweep.kill-resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiment/kill-resume.sh
     $<TARGET_FILE:swarmnet> ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-resume-sweep.toml)
   set_tests_properties(sweep.kill-resume PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 600)
 
@@ -212,10 +211,22 @@ if(SWARMNET_BUILD_EXAMPLES AND TARGET swarmnet_cli)
   add_test(NAME cli.swarmnet-commands COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarmnet-commands.sh
     $<TARGET_FILE:swarmnet> ${CMAKE_SOURCE_DIR}/examples/scenarios)
   set_tests_properties(cli.swarmnet-commands PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 600)
-  if(MPI_C_FOUND)
+  if(SWARMNET_HAVE_MPI)
     add_test(NAME mpi.swarmnet-sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarmnet-mpi-sweep.sh
       $<TARGET_FILE:swarmnet> ${MPIEXEC_EXECUTABLE})
     set_tests_properties(mpi.swarmnet-sweep PROPERTIES LABELS mpi TIMEOUT 300
       ENVIRONMENT "${mpi_env}")
   endif()
 endif()
+
+# The module layering (docs/ARCHITECTURE.md): no module includes a header of a
+# module above or beside it; and the check itself catches a fixture that does.
+add_test(NAME architecture.layering
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layering.cmake)
+add_test(NAME architecture.layering-catches-violation
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/architecture/violation
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layering.cmake)
+set_tests_properties(architecture.layering-catches-violation PROPERTIES
+  PASS_REGULAR_EXPRESSION "routing/src/reaches-into-wifi.cc")
+set_tests_properties(architecture.layering architecture.layering-catches-violation PROPERTIES
+  LABELS architecture)

@@ -1,5 +1,8 @@
 # Installs the build tree into a fresh prefix, then configures, builds and
-# runs a tiny user script against it with find_package(swarmnet).
+# runs a tiny user script against it with find_package(swarmnet); runs a
+# copied example script (the paper's Fig. 2 through the library, recorded into
+# a results database with --db) and the installed bin/swarmnet's plot on that
+# database.
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
   RESULT_VARIABLE rc)
@@ -35,4 +38,18 @@ if(EXAMPLE_SOURCE)
     message(FATAL_ERROR "the copied example ${example} did not run as expected (rc ${rc}): ${out}")
   endif()
   message(STATUS "copied example ${example} built and ran against the installed package")
+endif()
+
+# The installed command reads what the script wrote.
+if(PLOT_DB)
+  set(swarmnet_bin ${WORK_DIR}/prefix/bin/swarmnet)
+  if(NOT EXISTS ${swarmnet_bin})
+    message(FATAL_ERROR "cmake --install did not put swarmnet into bin/: ${swarmnet_bin}")
+  endif()
+  execute_process(COMMAND ${swarmnet_bin} plot ${PLOT_DB} --out ${WORK_DIR}/plots
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc OR NOT EXISTS ${WORK_DIR}/plots/trajectories.svg OR NOT EXISTS ${WORK_DIR}/plots/throughput.svg)
+    message(FATAL_ERROR "installed swarmnet plot failed on the script's database (rc ${rc}): ${out} ${err}")
+  endif()
+  message(STATUS "installed swarmnet plotted the script's run: ${out}")
 endif()

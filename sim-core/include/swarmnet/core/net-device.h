@@ -28,6 +28,10 @@ class NetDevice {
   virtual Mac48Address Address() const = 0;
   virtual uint16_t Mtu() const = 0;
   virtual bool IsLinkUp() const = 0;
+  // Switches the link on or off, e.g. the radio of a destroyed vehicle. A
+  // device that is down neither sends (Send returns false) nor receives, and
+  // IsLinkUp() is false until it is switched on again.
+  virtual void SetLinkUp(bool up) = 0;
   virtual Channel* GetChannel() const = 0;
   // Queues `packet` (a network-layer datagram) for `dest`. Returns false if
   // the device dropped it at once (queue full, link down).

@@ -7,6 +7,10 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
+
+#include "swarmnet/core/counter-fields.h"
+#include "swarmnet/core/enum-names.h"
 
 namespace swarmnet {
 
@@ -22,7 +26,23 @@ enum class DsrDropReason : uint8_t {
   kTransmitFailed,     // IPv4 / ARP / the device refused it
 };
 inline constexpr size_t kDsrDropReasonCount = 9;
-const char* ToString(DsrDropReason r);
+
+template <>
+struct EnumNames<DsrDropReason> {
+  static constexpr std::array<EnumName<DsrDropReason>, kDsrDropReasonCount> kTable{{
+      {DsrDropReason::kSendBufferFull, "send_buffer_full"},
+      {DsrDropReason::kSendBufferTimeout, "send_buffer_timeout"},
+      {DsrDropReason::kNoRoute, "no_route"},
+      {DsrDropReason::kSalvageExhausted, "salvage_exhausted"},
+      {DsrDropReason::kLinkFailure, "link_failure"},
+      {DsrDropReason::kNotOnRoute, "not_on_route"},
+      {DsrDropReason::kMalformed, "malformed"},
+      {DsrDropReason::kTtlExpired, "ttl_expired"},
+      {DsrDropReason::kTransmitFailed, "transmit_failed"},
+  }};
+};
+// The table's names are literals, so the view is NUL-terminated.
+inline const char* ToString(DsrDropReason r) { return EnumToString(r).data(); }
 
 struct DsrCounters {
   // Route Discovery (§3.1, §8.2)
@@ -56,10 +76,43 @@ struct DsrCounters {
   uint64_t control_bytes_tx = 0;
   uint64_t data_header_bytes_tx = 0;
 
+  using DropReason = DsrDropReason;
   std::array<uint64_t, kDsrDropReasonCount> drops{};
 
+  // Every field once, by name: totals, the results database and the docs
+  // walk this table (core/counter-fields.h).
+  static constexpr std::array<CounterField<DsrCounters>, 24> kFields{{
+      {"requests_originated", &DsrCounters::requests_originated},
+      {"requests_nonpropagating", &DsrCounters::requests_nonpropagating},
+      {"requests_forwarded", &DsrCounters::requests_forwarded},
+      {"requests_duplicate", &DsrCounters::requests_duplicate},
+      {"requests_received", &DsrCounters::requests_received},
+      {"replies_from_target", &DsrCounters::replies_from_target},
+      {"replies_from_cache", &DsrCounters::replies_from_cache},
+      {"replies_gratuitous", &DsrCounters::replies_gratuitous},
+      {"replies_received", &DsrCounters::replies_received},
+      {"routes_discovered", &DsrCounters::routes_discovered},
+      {"discoveries_abandoned", &DsrCounters::discoveries_abandoned},
+      {"link_failures", &DsrCounters::link_failures},
+      {"errors_originated", &DsrCounters::errors_originated},
+      {"errors_received", &DsrCounters::errors_received},
+      {"errors_piggybacked", &DsrCounters::errors_piggybacked},
+      {"salvaged", &DsrCounters::salvaged},
+      {"rerouted_at_source", &DsrCounters::rerouted_at_source},
+      {"data_originated", &DsrCounters::data_originated},
+      {"data_forwarded", &DsrCounters::data_forwarded},
+      {"data_delivered", &DsrCounters::data_delivered},
+      {"routes_learned_overheard", &DsrCounters::routes_learned_overheard},
+      {"control_packets_tx", &DsrCounters::control_packets_tx},
+      {"control_bytes_tx", &DsrCounters::control_bytes_tx},
+      {"data_header_bytes_tx", &DsrCounters::data_header_bytes_tx},
+  }};
+
   // Field-wise sum (totals over nodes).
-  DsrCounters& operator+=(const DsrCounters& o);
+  DsrCounters& operator+=(const DsrCounters& o) {
+    AddCounters(*this, o);
+    return *this;
+  }
   uint64_t Drops(DsrDropReason r) const { return drops[static_cast<size_t>(r)]; }
   uint64_t TotalDrops() const {
     uint64_t n = 0;
@@ -67,5 +120,7 @@ struct DsrCounters {
     return n;
   }
 };
+
+static_assert(CountersCovered<DsrCounters>(), "every DsrCounters member must be in kFields");
 
 }  // namespace swarmnet

@@ -22,6 +22,8 @@ class WifiNetDevice : public NetDevice {
   Mac48Address Address() const override { return mac_->Address(); }
   uint16_t Mtu() const override { return kMtu; }
   bool IsLinkUp() const override { return phy_->State() != WifiPhyState::kOff; }
+  // Switches the PHY off (it drops every arriving frame, sends nothing) or on.
+  void SetLinkUp(bool up) override { phy_->SetOff(!up); }
   Channel* GetChannel() const override;
   bool Send(Packet packet, Mac48Address dest, uint16_t ethertype) override;
 

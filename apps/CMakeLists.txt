@@ -1,0 +1,2 @@
+# Programs installed into the prefix's bin/.
+add_subdirectory(swarmnet)

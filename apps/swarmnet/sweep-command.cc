@@ -1,0 +1,113 @@
+// `swarmnet sweep`: a sweep file (base scenario, parameters = dotted
+// scenario keys, replications) into the results database, on forked local
+// workers or, with --mpi, on MPI ranks (rank 0 writes the database).
+// Resumable: docs/RESULTS.md. Every spec is validated before anything runs,
+// so a bad parameter is exit 2 with nothing written.
+#include "sweep-command.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarmnet/experiment/results/results-db.h"
+#include "swarmnet/experiment/scenario/scenario-file.h"
+#include "swarmnet/experiment/scenario/scenario-run.h"
+#include "swarmnet/experiment/sweep/mpi-sweep.h"
+#include "swarmnet/experiment/sweep/sweep-progress.h"
+#include "swarmnet/experiment/sweep/sweep-runner.h"
+#include "swarmnet/experiment/sweep/sweep-spec.h"
+#include "swarmnet/experiment/version.h"
+
+namespace swarmnet::cli {
+namespace {
+
+void PrintSummary(const sweep::SweepSummary& s, const std::string& name, const std::string& db) {
+  std::printf("sweep %s: %zu runs, %zu already done, %zu ran now, %zu failed; results in %s\n",
+              name.c_str(), s.total, s.skipped, s.ran, s.failed, db.c_str());
+}
+
+class SweepCommand final : public Command {
+ public:
+  void Configure(CLI::App& app) override {
+    app.footer(
+        "A sweep file names a base scenario, parameters (dotted scenario keys) with lists or\n"
+        "ranges of values, and replications (run numbers); docs/CLI.md and docs/RESULTS.md.\n"
+        "Re-running the same command resumes: finished runs are skipped.\n"
+        "Examples:\n"
+        "  swarmnet sweep examples/scenarios/alg-compare.toml -j 2\n"
+        "  mpiexec -np 3 swarmnet sweep examples/scenarios/fig2-20-runs.toml --mpi");
+    app.add_option("sweep", file_, "sweep file (TOML)")->required();
+    app.add_option("--db", db_, "results database (created if missing)")->capture_default_str();
+    app.add_option("-j,--jobs", jobs_, "local worker processes")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 256));
+    app.add_flag("--mpi", mpi_, "distribute the runs over MPI ranks (rank 0 writes the database)");
+    app.add_flag("--retry-failed", retry_failed_, "run failed runs again");
+  }
+
+  int Run() override {
+    sweep::SweepSpec spec;
+    try {
+      spec = sweep::LoadSweepFile(file_);
+    } catch (const sweep::SweepError& e) {
+      throw UsageError(e.what());
+    }
+    // A base that is not a built-in is a file next to the sweep file.
+    if (!scenario::FindBuiltin(spec.base)) {
+      const std::filesystem::path base(spec.base);
+      if (base.is_relative() && !std::filesystem::exists(base)) {
+        spec.base = (std::filesystem::path(file_).parent_path() / base).lexically_normal().string();
+      }
+    }
+    const std::vector<results::RunSpec> specs = sweep::Expand(spec);
+    for (const auto& s : specs) {
+      try {
+        scenario::ScenarioForSpec(s);
+      } catch (const scenario::ScenarioError& e) {
+        throw UsageError(file_ + ": run " + s.key() + ": " + e.what());
+      }
+    }
+    sweep::SweepOptions options{.sweep = spec.name,
+                                .jobs = jobs_,
+                                .retry_failed = retry_failed_,
+                                .swarmnet_version = SwarmnetVersion(),
+                                .progress = {}};
+    if (mpi_) return RunMpi(specs, options, spec.name);
+    sweep::ProgressPrinter printer(stderr);
+    options.progress = [&](const sweep::SweepProgress& p) { printer(p); };
+    results::ResultsDb db(db_, SwarmnetVersion());
+    sweep::SweepRunner runner(db, options);
+    const sweep::SweepSummary summary = runner.Run(specs, &scenario::RunSpecScenario);
+    PrintSummary(summary, spec.name, db_);
+    return 0;
+  }
+
+ private:
+  int RunMpi(const std::vector<results::RunSpec>& specs, sweep::SweepOptions options,
+             const std::string& name) {
+    if (!sweep::MpiSupported()) {
+      throw UsageError(
+          "--mpi: this swarmnet was built without MPI (install libopenmpi-dev and "
+          "openmpi-bin, then reconfigure)");
+    }
+    const sweep::MpiSweepOutcome out = sweep::RunSweepOverMpi(
+        specs, &scenario::RunSpecScenario, {.db_path = db_, .sweep = std::move(options)}, true);
+    if (out.rank == 0) PrintSummary(out.summary, name, db_);
+    return 0;
+  }
+
+  std::string file_;
+  std::string db_ = "results.db";
+  int jobs_ = 1;
+  bool mpi_ = false;
+  bool retry_failed_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeSweepCommand() { return std::make_unique<SweepCommand>(); }
+
+}  // namespace swarmnet::cli

@@ -1,0 +1,132 @@
+// Everything one closed-loop swarm run needs, as plain data: the world
+// (area, obstacles, threats and their orbits, target and its scheduled
+// changes), the vehicles, the controller, the knowledge exchange, the radio
+// stack, the traffic and the run control. The C++ scripts fill it directly,
+// scenario files (TOML) are parsed into it, and RunSwarmScenario
+// (swarm-simulation.h) builds and runs the simulation from it.
+//
+// Units: metres, seconds, m/s, rad/s, dBm, bit/s unless a name says otherwise.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarmnet/control/gradient-step.h"
+#include "swarmnet/control/potential-field.h"
+#include "swarmnet/core/geometry/rect.h"
+#include "swarmnet/core/geometry/vec2.h"
+#include "swarmnet/routing/dsr/dsr-config.h"
+#include "swarmnet/swarm/knowledge-exchange.h"
+
+namespace swarmnet {
+
+struct ObstacleSpec {
+  // A circle (radius > 0) or, when `vertices` is non-empty, a polygon.
+  Vec2 center{};
+  double radius = 0;
+  std::vector<Vec2> vertices{};
+};
+
+// A threat circling `center` (paper Sec. IV: "move along an unpredictable
+// trajectory with an unknown speed"): angular speed redrawn uniformly in
+// [omega_min, omega_max] every `speed_change_interval` s (0: constant omega).
+struct ThreatSpec {
+  Vec2 center{};
+  double radius = 1;     // orbit radius
+  double omega = 0.2;    // initial angular speed (rad/s, sign = direction)
+  double phase = 0;      // initial angle (rad)
+  double omega_min = 0;  // used when speed_change_interval > 0
+  double omega_max = 0;
+  double speed_change_interval = 0;
+};
+
+// The target T: a disc (radius 0: a point).
+struct TargetSpec {
+  Vec2 center{30, 30};
+  double radius = 2;
+};
+
+// The server's target update (paper Fig. 5): at `time` the target becomes
+// `target`, and the server tells the vehicles in `notify` that it can reach.
+struct TargetChangeSpec {
+  double time = 0;
+  TargetSpec target{};
+  std::vector<uint32_t> notify{};  // vehicle indices
+};
+
+struct FlowSpec {
+  uint32_t id = 1;            // numbered as in the paper (1..3)
+  uint32_t src = 0, dst = 0;  // vehicle indices
+  uint32_t payload_bytes = 512;
+  double rate_bps = 200e3;  // offered UDP payload bit rate
+  double start = 0.5;
+  double stop = -1;  // < 0: until the end
+};
+
+struct SwarmScenario {
+  std::string name = "custom";
+  // --- world ---
+  Rect area{{0, 0}, {40, 40}};
+  std::vector<ObstacleSpec> obstacles{};
+  std::vector<ThreatSpec> threats{};
+  TargetSpec target{};
+  std::vector<TargetChangeSpec> target_changes{};
+  std::vector<Vec2> vehicles{};              // start positions
+  Vec2 server{20, 20};                       // the command center's node position
+  double detection_range = 3.0;              // R_d
+  double kill_radius = 0.70710678118654752;  // R_e = sqrt(2)/2
+
+  // --- controller ---
+  int algorithm = 1;  // 1: local sensing only, 2: collaborative (paper Algs. 1, 2)
+  PotentialWeights weights{};
+  PotentialTerms terms{};
+  StepConfig step{};  // step.slot is the control slot (= snapshot length below)
+  EscapeConfig escape{};
+  double knowledge_max_age = 3;  // s, vehicle and threat items expire after this
+  double kill_check_interval =
+      0.1;  // s, kill rule also checked this often within a slot (0: slot starts only)
+
+  // --- knowledge exchange (Algorithm 2) ---
+  ExchangeMode exchange = ExchangeMode::kIdeal;
+  int ideal_hops_per_slot = 1;  // ideal: how far an item spreads per slot
+  double ideal_min_success =
+      0.9;  // ideal: link counts if a control frame decodes with this probability
+  uint16_t control_port = 5000;  // inband: UDP port of the broadcasts
+  double inband_window = 0.1;    // inband: the exchange happens in [slot, slot + window)
+
+  // --- radio stack ---
+  std::string standard = "80211b";  // 80211b | 80211a | 80211g
+  double data_rate_mbps = 11;
+  double control_rate_mbps = 1;  // ideal exchange decodability and broadcasts
+  double tx_power_dbm = 16.0206;
+  double log_distance_exponent = 3;
+  double reference_loss_db = 46.6777;
+  bool obstruction = true;  // Fresnel-zone loss from the obstacles
+  double shadowing_sigma_db = 0;
+  bool rts_cts = false;
+  DsrConfig dsr{};
+
+  // --- traffic and run control ---
+  std::vector<FlowSpec> flows{};
+  double snapshot = 1;         // s, throughput and trajectory sampling (= control slot)
+  double duration = 60;        // s, time limit
+  bool stop_when_done = true;  // end when no vehicle is alive or all alive are in the target
+  uint64_t seed = 1;
+  uint64_t run = 1;
+  // Output only, not a parameter: write DIR/swarmnet-<node>-0.pcap if set.
+  std::string pcap_dir{};
+
+  // Throws std::invalid_argument naming the field and what is allowed
+  // (impossible geometry included: a vehicle inside an obstacle or outside
+  // the area, a target outside the area, a flow naming a missing vehicle).
+  void Validate() const;
+};
+
+// The paper's Section IV settings (Figs. 2-5; docs/REPRODUCTION.md says
+// what the paper fixes and what swarmnet chose). figure in {2, 3, 4, 5}:
+// 2 = Algorithm 1; 3 = larger obstacles; 4 = Algorithm 2; 5 = target change.
+SwarmScenario PaperScenario(int figure);
+
+}  // namespace swarmnet

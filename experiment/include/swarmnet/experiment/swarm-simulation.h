@@ -1,0 +1,97 @@
+// Builds one closed-loop simulation from a SwarmScenario (world, vehicles on
+// ControlledMobility, 802.11 + IPv4 + DSR + UDP, the potential-field
+// controller and its knowledge exchange, the flows, the server), runs it,
+// and returns everything that was measured, ready for printing, CSV files
+// or the results database.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarmnet/experiment/swarm-scenario.h"
+
+namespace swarmnet {
+
+struct SwarmResult {
+  struct Flow {
+    uint32_t id, src, dst;
+    uint64_t tx_packets, rx_packets, rx_bytes;
+    double mean_delay_s;
+  };
+  struct FlowSnapshot {
+    uint32_t flow_id, snapshot;
+    double t_start_s, t_end_s;
+    uint64_t rx_bytes;
+    double throughput_bps;
+  };
+  struct TrajectoryPoint {
+    uint32_t node, snapshot;
+    double t_s, x, y;
+    bool alive;
+  };
+  struct VehicleEvent {
+    uint32_t node;
+    double t_s;
+    std::string kind;  // destroyed | reached_target | target_updated
+  };
+  struct NodeStat {
+    uint32_t node;
+    std::string layer, name;  // layer: mac | dsr | control
+    double value;
+  };
+  struct WorldItem {
+    std::string kind;  // obstacle | threat_orbit | target | target_old | start | server
+    int id;
+    double x, y, radius;
+    std::string geometry;  // WKT for polygons, empty otherwise
+  };
+  std::vector<Flow> flows;
+  std::vector<FlowSnapshot> flow_snapshots;
+  std::vector<TrajectoryPoint> trajectories;
+  std::vector<VehicleEvent> vehicle_events;
+  std::vector<NodeStat> node_stats;
+  std::vector<WorldItem> world;
+  uint32_t vehicles_alive = 0, vehicles_arrived = 0;
+  double sim_time_s = 0;
+  uint64_t events = 0;
+  double wall_time_s = 0;
+};
+
+// Called once per snapshot with (snapshot index, simulated time): progress
+// bars hook here.
+using SwarmProgress = std::function<void(uint32_t, double)>;
+
+class SwarmController;
+class Simulation;
+
+// The built simulation, for scripts and tests that want to connect trace
+// sources (controller, DSR, MAC) before running:
+//
+//   SwarmSimulation s(PaperScenario(2));
+//   s.Controller().destroyed.Connect([](uint32_t v) { ... });
+//   SwarmResult r = s.Run();
+class SwarmSimulation {
+ public:
+  // Throws std::invalid_argument if scenario.Validate() fails.
+  explicit SwarmSimulation(const SwarmScenario& scenario);
+  ~SwarmSimulation();
+  SwarmSimulation(const SwarmSimulation&) = delete;
+  SwarmSimulation& operator=(const SwarmSimulation&) = delete;
+
+  Simulation& Sim();
+  SwarmController& Controller();
+  // Runs to the end (time limit or mission over) and collects. Once.
+  SwarmResult Run(const SwarmProgress& progress = {});
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// SwarmSimulation(scenario).Run(progress).
+SwarmResult RunSwarmScenario(const SwarmScenario& scenario, const SwarmProgress& progress = {});
+
+}  // namespace swarmnet

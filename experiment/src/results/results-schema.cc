@@ -1,0 +1,106 @@
+#include "results/results-schema.h"
+
+namespace swarmnet::results {
+
+// AUTOINCREMENT: a run_id is never reused, even after a failed run is
+// replaced, so a run_id quoted in a report keeps meaning one run. Child rows reference runs(run_id)
+// ON DELETE CASCADE, so replacing a failed run (--retry-failed) is one DELETE of its runs row. The
+// UNIQUE constraints are the natural keys of each table: they catch a run that reports the same
+// flow or snapshot twice, and that error rolls the whole run back. Units are
+// in the column names (_s seconds, _bps bit/s, x/y metres).
+const char* SchemaSql() {
+  return R"sql(
+CREATE TABLE meta (
+  key   TEXT PRIMARY KEY,
+  value TEXT NOT NULL
+);
+CREATE TABLE runs (
+  run_id           INTEGER PRIMARY KEY AUTOINCREMENT,
+  sweep            TEXT NOT NULL DEFAULT '',
+  run_key          TEXT,
+  scenario         TEXT NOT NULL,
+  seed             INTEGER NOT NULL,
+  run              INTEGER NOT NULL,
+  algorithm        TEXT NOT NULL DEFAULT '',
+  status           TEXT NOT NULL CHECK (status IN ('ok', 'failed')),
+  error            TEXT NOT NULL DEFAULT '',
+  sim_time_s       REAL,
+  wall_time_s      REAL,
+  events           INTEGER,
+  started_at       TEXT,
+  swarmnet_version TEXT
+);
+CREATE UNIQUE INDEX runs_sweep_run_key ON runs (sweep, run_key);
+CREATE INDEX runs_scenario ON runs (scenario);
+CREATE TABLE params (
+  run_id INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  name   TEXT NOT NULL,
+  value  TEXT NOT NULL,
+  UNIQUE (run_id, name)
+);
+CREATE INDEX params_run_id ON params (run_id);
+CREATE INDEX params_name_value ON params (name, value);
+CREATE TABLE flows (
+  run_id       INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  flow_id      INTEGER NOT NULL,
+  src_node     INTEGER NOT NULL,
+  dst_node     INTEGER NOT NULL,
+  tx_packets   INTEGER NOT NULL,
+  rx_packets   INTEGER NOT NULL,
+  rx_bytes     INTEGER NOT NULL,
+  mean_delay_s REAL,
+  UNIQUE (run_id, flow_id)
+);
+CREATE INDEX flows_run_id ON flows (run_id);
+CREATE TABLE flow_snapshots (
+  run_id         INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  flow_id        INTEGER NOT NULL,
+  snapshot       INTEGER NOT NULL,
+  t_start_s      REAL NOT NULL,
+  t_end_s        REAL NOT NULL CHECK (t_end_s >= t_start_s),
+  rx_bytes       INTEGER NOT NULL,
+  throughput_bps REAL,
+  UNIQUE (run_id, flow_id, snapshot)
+);
+CREATE INDEX flow_snapshots_run_id ON flow_snapshots (run_id);
+CREATE TABLE trajectories (
+  run_id   INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  node     INTEGER NOT NULL,
+  snapshot INTEGER NOT NULL,
+  t_s      REAL NOT NULL,
+  x        REAL,
+  y        REAL,
+  alive    INTEGER NOT NULL CHECK (alive IN (0, 1)),
+  UNIQUE (run_id, node, snapshot)
+);
+CREATE INDEX trajectories_run_id ON trajectories (run_id);
+CREATE TABLE vehicle_events (
+  run_id INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  node   INTEGER NOT NULL,
+  t_s    REAL NOT NULL,
+  kind   TEXT NOT NULL
+);
+CREATE INDEX vehicle_events_run_id ON vehicle_events (run_id);
+CREATE TABLE node_stats (
+  run_id INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  node   INTEGER NOT NULL,
+  layer  TEXT NOT NULL,
+  name   TEXT NOT NULL,
+  value  REAL,
+  UNIQUE (run_id, node, layer, name)
+);
+CREATE INDEX node_stats_run_id ON node_stats (run_id);
+CREATE TABLE world (
+  run_id   INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  kind     TEXT NOT NULL,
+  id       INTEGER NOT NULL,
+  x        REAL,
+  y        REAL,
+  radius   REAL,
+  geometry TEXT NOT NULL DEFAULT ''
+);
+CREATE INDEX world_run_id ON world (run_id);
+)sql";
+}
+
+}  // namespace swarmnet::results

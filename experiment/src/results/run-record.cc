@@ -1,0 +1,230 @@
+#include "swarmnet/experiment/results/run-record.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace swarmnet::results {
+namespace {
+
+using nlohmann::json;
+
+void AppendEscaped(std::string& out, std::string_view text) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  for (const char c : text) {
+    if (c == '%' || c == '|' || c == ',' || c == '=') {
+      const auto byte = static_cast<unsigned char>(c);
+      out += '%';
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xF];
+    } else {
+      out += c;
+    }
+  }
+}
+
+// JSON has no NaN; nlohmann writes it as null, so null reads back as NaN.
+json Real(double v) { return std::isnan(v) ? json(nullptr) : json(v); }
+
+double GetReal(const json& j, const char* key) {
+  const json& v = j.at(key);
+  if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+  return v.get<double>();
+}
+
+bool SameReal(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+}  // namespace
+
+std::string RunSpec::key() const {
+  ParamList sorted = params;
+  std::sort(sorted.begin(), sorted.end());
+  std::string out;
+  AppendEscaped(out, scenario);
+  out += '|';
+  for (size_t i = 0; i < sorted.size(); ++i) {
+    if (i > 0) out += ',';
+    AppendEscaped(out, sorted[i].first);
+    out += '=';
+    AppendEscaped(out, sorted[i].second);
+  }
+  out += "|seed=" + std::to_string(seed) + "|run=" + std::to_string(run);
+  return out;
+}
+
+RunRecord FailedRecord(const RunSpec& spec, std::string error) {
+  RunRecord r;
+  r.scenario = spec.scenario;
+  r.seed = spec.seed;
+  r.run = spec.run;
+  r.params = spec.params;
+  r.status = "failed";
+  r.error = std::move(error);
+  r.started_at = UtcNowIso8601();
+  return r;
+}
+
+std::string UtcNowIso8601() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buf;
+}
+
+std::string ToJson(const RunRecord& r) {
+  json j;
+  j["scenario"] = r.scenario;
+  j["algorithm"] = r.algorithm;
+  j["status"] = r.status;
+  j["error"] = r.error;
+  j["seed"] = r.seed;
+  j["run"] = r.run;
+  j["sim_time_s"] = Real(r.sim_time_s);
+  j["wall_time_s"] = Real(r.wall_time_s);
+  j["events"] = r.events;
+  j["started_at"] = r.started_at;
+  j["swarmnet_version"] = r.swarmnet_version;
+  json params = json::array();
+  for (const auto& [name, value] : r.params) params.push_back({name, value});
+  j["params"] = std::move(params);
+
+  json& flows = j["flows"] = json::array();
+  for (const auto& f : r.flows)
+    flows.push_back({{"flow_id", f.flow_id},
+                     {"src_node", f.src_node},
+                     {"dst_node", f.dst_node},
+                     {"tx_packets", f.tx_packets},
+                     {"rx_packets", f.rx_packets},
+                     {"rx_bytes", f.rx_bytes},
+                     {"mean_delay_s", Real(f.mean_delay_s)}});
+  json& snaps = j["flow_snapshots"] = json::array();
+  for (const auto& s : r.flow_snapshots)
+    snaps.push_back({{"flow_id", s.flow_id},
+                     {"snapshot", s.snapshot},
+                     {"t_start_s", Real(s.t_start_s)},
+                     {"t_end_s", Real(s.t_end_s)},
+                     {"rx_bytes", s.rx_bytes},
+                     {"throughput_bps", Real(s.throughput_bps)}});
+  json& traj = j["trajectories"] = json::array();
+  for (const auto& p : r.trajectories)
+    traj.push_back({{"node", p.node},
+                    {"snapshot", p.snapshot},
+                    {"t_s", Real(p.t_s)},
+                    {"x", Real(p.x)},
+                    {"y", Real(p.y)},
+                    {"alive", p.alive}});
+  json& events = j["vehicle_events"] = json::array();
+  for (const auto& e : r.vehicle_events)
+    events.push_back({{"node", e.node}, {"t_s", Real(e.t_s)}, {"kind", e.kind}});
+  json& stats = j["node_stats"] = json::array();
+  for (const auto& s : r.node_stats)
+    stats.push_back(
+        {{"node", s.node}, {"layer", s.layer}, {"name", s.name}, {"value", Real(s.value)}});
+  json& world = j["world"] = json::array();
+  for (const auto& w : r.world)
+    world.push_back({{"kind", w.kind},
+                     {"id", w.id},
+                     {"x", Real(w.x)},
+                     {"y", Real(w.y)},
+                     {"radius", Real(w.radius)},
+                     {"geometry", w.geometry}});
+  // Invalid UTF-8 in an error message (from a foreign exception) must not
+  // lose the record.
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+RunRecord RunRecordFromJson(std::string_view text) {
+  try {
+    const json j = json::parse(text);
+    RunRecord r;
+    r.scenario = j.at("scenario").get<std::string>();
+    r.algorithm = j.at("algorithm").get<std::string>();
+    r.status = j.at("status").get<std::string>();
+    r.error = j.at("error").get<std::string>();
+    r.seed = j.at("seed").get<uint64_t>();
+    r.run = j.at("run").get<uint64_t>();
+    r.sim_time_s = GetReal(j, "sim_time_s");
+    r.wall_time_s = GetReal(j, "wall_time_s");
+    r.events = j.at("events").get<uint64_t>();
+    r.started_at = j.at("started_at").get<std::string>();
+    r.swarmnet_version = j.at("swarmnet_version").get<std::string>();
+    for (const json& p : j.at("params"))
+      r.params.emplace_back(p.at(0).get<std::string>(), p.at(1).get<std::string>());
+    for (const json& f : j.at("flows"))
+      r.flows.push_back({f.at("flow_id").get<int>(), f.at("src_node").get<int>(),
+                         f.at("dst_node").get<int>(), f.at("tx_packets").get<uint64_t>(),
+                         f.at("rx_packets").get<uint64_t>(), f.at("rx_bytes").get<uint64_t>(),
+                         GetReal(f, "mean_delay_s")});
+    for (const json& s : j.at("flow_snapshots"))
+      r.flow_snapshots.push_back({s.at("flow_id").get<int>(), s.at("snapshot").get<int>(),
+                                  GetReal(s, "t_start_s"), GetReal(s, "t_end_s"),
+                                  s.at("rx_bytes").get<uint64_t>(), GetReal(s, "throughput_bps")});
+    for (const json& p : j.at("trajectories"))
+      r.trajectories.push_back({p.at("node").get<int>(), p.at("snapshot").get<int>(),
+                                GetReal(p, "t_s"), GetReal(p, "x"), GetReal(p, "y"),
+                                p.at("alive").get<bool>()});
+    for (const json& e : j.at("vehicle_events"))
+      r.vehicle_events.push_back(
+          {e.at("node").get<int>(), GetReal(e, "t_s"), e.at("kind").get<std::string>()});
+    for (const json& s : j.at("node_stats"))
+      r.node_stats.push_back({s.at("node").get<int>(), s.at("layer").get<std::string>(),
+                              s.at("name").get<std::string>(), GetReal(s, "value")});
+    for (const json& w : j.at("world"))
+      r.world.push_back({w.at("kind").get<std::string>(), w.at("id").get<int>(), GetReal(w, "x"),
+                         GetReal(w, "y"), GetReal(w, "radius"),
+                         w.at("geometry").get<std::string>()});
+    return r;
+  } catch (const json::exception& e) {
+    throw std::runtime_error(std::string("malformed run record JSON: ") + e.what());
+  }
+}
+
+bool SameRecord(const RunRecord& a, const RunRecord& b) {
+  auto same_flow = [](const RunRecord::Flow& x, const RunRecord::Flow& y) {
+    return x.flow_id == y.flow_id && x.src_node == y.src_node && x.dst_node == y.dst_node &&
+           x.tx_packets == y.tx_packets && x.rx_packets == y.rx_packets &&
+           x.rx_bytes == y.rx_bytes && SameReal(x.mean_delay_s, y.mean_delay_s);
+  };
+  auto same_snap = [](const RunRecord::FlowSnapshot& x, const RunRecord::FlowSnapshot& y) {
+    return x.flow_id == y.flow_id && x.snapshot == y.snapshot &&
+           SameReal(x.t_start_s, y.t_start_s) && SameReal(x.t_end_s, y.t_end_s) &&
+           x.rx_bytes == y.rx_bytes && SameReal(x.throughput_bps, y.throughput_bps);
+  };
+  auto same_point = [](const RunRecord::TrajectoryPoint& x, const RunRecord::TrajectoryPoint& y) {
+    return x.node == y.node && x.snapshot == y.snapshot && SameReal(x.t_s, y.t_s) &&
+           SameReal(x.x, y.x) && SameReal(x.y, y.y) && x.alive == y.alive;
+  };
+  auto same_event = [](const RunRecord::VehicleEvent& x, const RunRecord::VehicleEvent& y) {
+    return x.node == y.node && SameReal(x.t_s, y.t_s) && x.kind == y.kind;
+  };
+  auto same_stat = [](const RunRecord::NodeStat& x, const RunRecord::NodeStat& y) {
+    return x.node == y.node && x.layer == y.layer && x.name == y.name && SameReal(x.value, y.value);
+  };
+  auto same_item = [](const RunRecord::WorldItem& x, const RunRecord::WorldItem& y) {
+    return x.kind == y.kind && x.id == y.id && SameReal(x.x, y.x) && SameReal(x.y, y.y) &&
+           SameReal(x.radius, y.radius) && x.geometry == y.geometry;
+  };
+  return a.scenario == b.scenario && a.algorithm == b.algorithm && a.status == b.status &&
+         a.error == b.error && a.seed == b.seed && a.run == b.run &&
+         SameReal(a.sim_time_s, b.sim_time_s) && SameReal(a.wall_time_s, b.wall_time_s) &&
+         a.events == b.events && a.started_at == b.started_at &&
+         a.swarmnet_version == b.swarmnet_version && a.params == b.params &&
+         std::equal(a.flows.begin(), a.flows.end(), b.flows.begin(), b.flows.end(), same_flow) &&
+         std::equal(a.flow_snapshots.begin(), a.flow_snapshots.end(), b.flow_snapshots.begin(),
+                    b.flow_snapshots.end(), same_snap) &&
+         std::equal(a.trajectories.begin(), a.trajectories.end(), b.trajectories.begin(),
+                    b.trajectories.end(), same_point) &&
+         std::equal(a.vehicle_events.begin(), a.vehicle_events.end(), b.vehicle_events.begin(),
+                    b.vehicle_events.end(), same_event) &&
+         std::equal(a.node_stats.begin(), a.node_stats.end(), b.node_stats.begin(),
+                    b.node_stats.end(), same_stat) &&
+         std::equal(a.world.begin(), a.world.end(), b.world.begin(), b.world.end(), same_item);
+}
+
+}  // namespace swarmnet::results

@@ -1,0 +1,918 @@
+// The key tables below are the single description of the scenario format:
+// parsing, --set, EffectiveParams, ToToml and DocumentedKeys all walk them,
+// so a key cannot be settable without being listed, printed and documented.
+#include "swarmnet/experiment/scenario/scenario-file.h"
+
+#include <toml++/toml.h>
+
+#include "scenario/toml-type-name.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <type_traits>
+#include <variant>
+
+namespace swarmnet::scenario {
+namespace {
+
+static_assert(std::is_same_v<size_t, uint64_t>,
+              "size_t fields are bound as uint64_t (LP64 platforms)");
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using Ref =
+    std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*, std::string*,
+                 Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*, ExchangeMode*>;
+
+// Allowed interval of a number (closed unless *_open).
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+};
+constexpr Range kAny{};
+constexpr Range kNonNegative{0, kInf, false, false};
+constexpr Range kPositive{0, kInf, true, false};
+constexpr Range kUnit{0, 1, false, false};
+
+template <class T>
+struct Field {
+  const char* key;
+  Ref (*ref)(T&);
+  Range range = kAny;
+  const char* help = "";
+  const char* choices = nullptr;  // strings: "a|b|c"
+};
+
+// --- the keys ----------------------------------------------------------
+#define SN_REF(T, expr) [](T& s) -> Ref { return &(expr); }
+
+const std::vector<Field<SwarmScenario>>& ScenarioFields() {
+  using S = SwarmScenario;
+  static const std::vector<Field<S>> fields = {
+      {"name", SN_REF(S, s.name), kAny, "scenario name (runs.scenario)"},
+      {"world.server", SN_REF(S, s.server), kAny, "command-center node position [m]"},
+      {"world.detection_range", SN_REF(S, s.detection_range), kPositive, "sensing range R_d [m]"},
+      {"world.kill_radius", SN_REF(S, s.kill_radius), kPositive, "threat kill radius R_e [m]"},
+      {"world.kill_check_interval", SN_REF(S, s.kill_check_interval), kNonNegative,
+       "kill rule also checked this often within a slot [s] (0: slot starts only)"},
+      {"world.area.min", SN_REF(S, s.area.min), kAny, "lower-left corner of the area [m]"},
+      {"world.area.max", SN_REF(S, s.area.max), kAny, "upper-right corner of the area [m]"},
+      {"target.center", SN_REF(S, s.target.center), kAny, "target centre [m]"},
+      {"target.radius", SN_REF(S, s.target.radius), kNonNegative, "target radius [m] (0: a point)"},
+      {"vehicles.starts", SN_REF(S, s.vehicles), kAny,
+       "start positions [[x, y], ...] [m], one per vehicle"},
+      {"controller.algorithm",
+       SN_REF(S, s.algorithm),
+       {1, 2},
+       "1: local sensing only (Alg. 1), 2: collaborative (Alg. 2)"},
+      {"controller.knowledge_max_age", SN_REF(S, s.knowledge_max_age), kPositive,
+       "known vehicle and threat items expire after this [s]"},
+      {"controller.weights.goal", SN_REF(S, s.weights.goal), kNonNegative, "lambda_g"},
+      {"controller.weights.neighbour", SN_REF(S, s.weights.neighbour), kNonNegative, "lambda_n"},
+      {"controller.weights.obstacle", SN_REF(S, s.weights.obstacle), kNonNegative, "lambda_o"},
+      {"controller.weights.threat", SN_REF(S, s.weights.threat), kNonNegative, "lambda_m"},
+      {"controller.terms.kill_radius", SN_REF(S, s.terms.kill_radius), kPositive,
+       "R_e the threat term measures from [m]"},
+      {"controller.terms.neighbour.alpha", SN_REF(S, s.terms.neighbour.alpha), kPositive,
+       "neighbour profile strength"},
+      {"controller.terms.neighbour.d0", SN_REF(S, s.terms.neighbour.d0), kPositive,
+       "preferred spacing [m]"},
+      {"controller.terms.neighbour.d1", SN_REF(S, s.terms.neighbour.d1), kPositive,
+       "interaction cut-off [m] (> d0)"},
+      {"controller.terms.neighbour.min_distance", SN_REF(S, s.terms.neighbour.min_distance),
+       kPositive, "tangent continuation below this [m]"},
+      {"controller.terms.obstacle.eta", SN_REF(S, s.terms.obstacle.eta), kPositive, "Khatib gain"},
+      {"controller.terms.obstacle.rho0", SN_REF(S, s.terms.obstacle.rho0), kPositive,
+       "influence distance [m]"},
+      {"controller.terms.obstacle.min_distance", SN_REF(S, s.terms.obstacle.min_distance),
+       kPositive, "tangent continuation below this [m]"},
+      {"controller.terms.threat.eta", SN_REF(S, s.terms.threat.eta), kPositive, "Khatib gain"},
+      {"controller.terms.threat.rho0", SN_REF(S, s.terms.threat.rho0), kPositive,
+       "influence distance beyond the kill radius [m]"},
+      {"controller.terms.threat.min_distance", SN_REF(S, s.terms.threat.min_distance), kPositive,
+       "tangent continuation below this [m]"},
+      {"controller.step.gain", SN_REF(S, s.step.gain), kPositive,
+       "alpha of p* = p - alpha grad J [m^2]"},
+      {"controller.step.max_speed", SN_REF(S, s.step.max_speed), kPositive, "v_max [m/s]"},
+      {"controller.step.min_clearance", SN_REF(S, s.step.min_clearance), kNonNegative,
+       "kept from obstacle boundaries [m]"},
+      {"controller.step.bisection_iterations",
+       SN_REF(S, s.step.bisection_iterations),
+       {1, 200},
+       "guard precision"},
+      {"controller.step.armijo_c",
+       SN_REF(S, s.step.armijo_c),
+       {0, 1, true, true},
+       "sufficient-decrease constant"},
+      {"controller.step.backtracking_iterations",
+       SN_REF(S, s.step.backtracking_iterations),
+       {0, 200},
+       "halvings before the vehicle stays put"},
+      {"controller.escape.enabled", SN_REF(S, s.escape.enabled), kAny,
+       "simulated-annealing escape from local minima"},
+      {"controller.escape.window_slots",
+       SN_REF(S, s.escape.window_slots),
+       {1, 1e6},
+       "stuck test looks this many slots back"},
+      {"controller.escape.min_progress", SN_REF(S, s.escape.min_progress), kNonNegative,
+       "stuck: moved less than this over the window [m]"},
+      {"controller.escape.goal_tolerance", SN_REF(S, s.escape.goal_tolerance), kNonNegative,
+       "no escape within this distance of the target [m]"},
+      {"controller.escape.escape_slots",
+       SN_REF(S, s.escape.escape_slots),
+       {1, 1e6},
+       "annealing slots per stuck episode"},
+      {"controller.escape.t0", SN_REF(S, s.escape.t0), kPositive, "initial temperature T0"},
+      {"controller.escape.proposals",
+       SN_REF(S, s.escape.proposals),
+       {1, 1e6},
+       "Metropolis proposals per annealing slot"},
+      {"exchange.mode", SN_REF(S, s.exchange), kAny,
+       "Algorithm 2 knowledge exchange: ideal (abstract) or inband (UDP broadcasts)"},
+      {"exchange.ideal_hops_per_slot",
+       SN_REF(S, s.ideal_hops_per_slot),
+       {1, 1e6},
+       "ideal: hops an item spreads per slot"},
+      {"exchange.ideal_min_success", SN_REF(S, s.ideal_min_success), kUnit,
+       "ideal: a link counts if a control frame decodes with this probability"},
+      {"exchange.control_port",
+       SN_REF(S, s.control_port),
+       {1, 65535},
+       "inband: UDP port of the broadcasts"},
+      {"exchange.inband_window", SN_REF(S, s.inband_window), kPositive,
+       "inband: exchange happens in [slot, slot + window) [s]"},
+      {"radio.standard", SN_REF(S, s.standard), kAny, "802.11 PHY", "80211b|80211a|80211g"},
+      {"radio.data_rate_mbps", SN_REF(S, s.data_rate_mbps), kPositive,
+       "unicast data rate [Mbit/s], one of the standard's rates"},
+      {"radio.control_rate_mbps", SN_REF(S, s.control_rate_mbps), kPositive,
+       "broadcast/control rate [Mbit/s]"},
+      {"radio.tx_power_dbm", SN_REF(S, s.tx_power_dbm), kAny, "transmit power [dBm]"},
+      {"radio.log_distance_exponent", SN_REF(S, s.log_distance_exponent), kPositive,
+       "path-loss exponent n"},
+      {"radio.reference_loss_db", SN_REF(S, s.reference_loss_db), kAny,
+       "log-distance loss at 1 m [dB]"},
+      {"radio.obstruction", SN_REF(S, s.obstruction), kAny,
+       "Fresnel-zone diffraction loss from the obstacles"},
+      {"radio.shadowing_sigma_db", SN_REF(S, s.shadowing_sigma_db), kNonNegative,
+       "log-normal shadowing standard deviation [dB]"},
+      {"radio.rts_cts", SN_REF(S, s.rts_cts), kAny, "RTS/CTS before unicast data"},
+      {"dsr.discovery_hop_limit", SN_REF(S, s.dsr.discovery_hop_limit), {1, 255}, "hops"},
+      {"dsr.broadcast_jitter", SN_REF(S, s.dsr.broadcast_jitter), kNonNegative, "[s]"},
+      {"dsr.route_cache_timeout", SN_REF(S, s.dsr.route_cache_timeout), kPositive, "[s]"},
+      {"dsr.send_buffer_timeout", SN_REF(S, s.dsr.send_buffer_timeout), kPositive, "[s]"},
+      {"dsr.request_table_size", SN_REF(S, s.dsr.request_table_size), {1, 1e9}, "nodes"},
+      {"dsr.request_table_ids", SN_REF(S, s.dsr.request_table_ids), {1, 1e9}, "identifiers"},
+      {"dsr.max_request_rexmt", SN_REF(S, s.dsr.max_request_rexmt), kNonNegative,
+       "retransmissions"},
+      {"dsr.max_request_period", SN_REF(S, s.dsr.max_request_period), kPositive, "[s]"},
+      {"dsr.request_period", SN_REF(S, s.dsr.request_period), kPositive, "[s]"},
+      {"dsr.nonprop_request_timeout", SN_REF(S, s.dsr.nonprop_request_timeout), kPositive, "[s]"},
+      {"dsr.rexmt_buffer_size", SN_REF(S, s.dsr.rexmt_buffer_size), {1, 1e9}, "packets"},
+      {"dsr.max_maint_hold_time", SN_REF(S, s.dsr.max_maint_hold_time), kPositive, "[s]"},
+      {"dsr.max_maint_rexmt", SN_REF(S, s.dsr.max_maint_rexmt), kNonNegative, "retransmissions"},
+      {"dsr.try_passive_acks", SN_REF(S, s.dsr.try_passive_acks), kNonNegative, "attempts"},
+      {"dsr.passive_ack_timeout", SN_REF(S, s.dsr.passive_ack_timeout), kPositive, "[s]"},
+      {"dsr.grat_reply_holdoff", SN_REF(S, s.dsr.grat_reply_holdoff), kNonNegative, "[s]"},
+      {"dsr.max_salvage_count", SN_REF(S, s.dsr.max_salvage_count), {0, 15}, "salvages"},
+      {"dsr.send_buffer_capacity", SN_REF(S, s.dsr.send_buffer_capacity), {1, 1e9}, "packets"},
+      {"dsr.route_cache_capacity", SN_REF(S, s.dsr.route_cache_capacity), {1, 1e9}, "routes"},
+      {"dsr.promiscuous_listening", SN_REF(S, s.dsr.promiscuous_listening), kAny,
+       "learn routes from overheard packets"},
+      {"dsr.gratuitous_replies", SN_REF(S, s.dsr.gratuitous_replies), kAny,
+       "automatic route shortening"},
+      {"dsr.cached_reply_unit", SN_REF(S, s.dsr.cached_reply_unit), kNonNegative,
+       "H of RFC 4728 8.2.4 [s]"},
+      {"dsr.gratuitous_errors", SN_REF(S, s.dsr.gratuitous_errors), kAny,
+       "piggyback the last Route Error on the next Route Request"},
+      {"run.snapshot", SN_REF(S, s.snapshot), kPositive,
+       "snapshot = control slot length [s] (also sets the controller's slot)"},
+      {"run.duration", SN_REF(S, s.duration), kPositive, "time limit [s]"},
+      {"run.stop_when_done", SN_REF(S, s.stop_when_done), kAny,
+       "end when no vehicle is alive or all alive are in the target"},
+      {"run.seed", SN_REF(S, s.seed), kNonNegative, "simulation seed"},
+      {"run.run", SN_REF(S, s.run), kNonNegative, "run number (substream)"},
+  };
+  return fields;
+}
+
+const std::vector<Field<ObstacleSpec>>& ObstacleFields() {
+  using O = ObstacleSpec;
+  static const std::vector<Field<O>> fields = {
+      {"center", SN_REF(O, s.center), kAny, "circle centre [m]"},
+      {"radius", SN_REF(O, s.radius), kNonNegative, "circle radius [m] (used if no vertices)"},
+      {"vertices", SN_REF(O, s.vertices), kAny, "polygon [[x, y], ...] [m]; empty: a circle"},
+  };
+  return fields;
+}
+
+const std::vector<Field<ThreatSpec>>& ThreatFields() {
+  using T = ThreatSpec;
+  static const std::vector<Field<T>> fields = {
+      {"center", SN_REF(T, s.center), kAny, "orbit centre [m]"},
+      {"radius", SN_REF(T, s.radius), kPositive, "orbit radius [m]"},
+      {"omega", SN_REF(T, s.omega), kAny, "initial angular speed [rad/s], sign = direction"},
+      {"phase", SN_REF(T, s.phase), kAny, "initial angle [rad]"},
+      {"omega_min", SN_REF(T, s.omega_min), kAny, "redrawn speed lower bound [rad/s]"},
+      {"omega_max", SN_REF(T, s.omega_max), kAny, "redrawn speed upper bound [rad/s]"},
+      {"speed_change_interval", SN_REF(T, s.speed_change_interval), kNonNegative,
+       "redraw omega this often [s]; 0: constant"},
+  };
+  return fields;
+}
+
+const std::vector<Field<TargetChangeSpec>>& TargetChangeFields() {
+  using C = TargetChangeSpec;
+  static const std::vector<Field<C>> fields = {
+      {"time", SN_REF(C, s.time), kNonNegative, "when the server changes the target [s]"},
+      {"center", SN_REF(C, s.target.center), kAny, "new target centre [m]"},
+      {"radius", SN_REF(C, s.target.radius), kNonNegative, "new target radius [m]"},
+      {"notify", SN_REF(C, s.notify), kAny, "vehicle indices the server tells"},
+  };
+  return fields;
+}
+
+const std::vector<Field<FlowSpec>>& FlowFields() {
+  using F = FlowSpec;
+  static const std::vector<Field<F>> fields = {
+      {"id", SN_REF(F, s.id), {1, 1e9}, "flow number"},
+      {"src", SN_REF(F, s.src), kNonNegative, "source vehicle index"},
+      {"dst", SN_REF(F, s.dst), kNonNegative, "destination vehicle index"},
+      {"payload_bytes", SN_REF(F, s.payload_bytes), {1, 65507}, "UDP payload [bytes]"},
+      {"rate_bps", SN_REF(F, s.rate_bps), kPositive, "offered payload bit rate [bit/s]"},
+      {"start", SN_REF(F, s.start), kNonNegative, "start time [s]"},
+      {"stop", SN_REF(F, s.stop), kAny, "stop time [s]; < 0: until the end"},
+  };
+  return fields;
+}
+#undef SN_REF
+
+// The lists of tables, as [[key]] arrays.
+constexpr const char* kListKeys[] = {"world.obstacles", "world.threats", "target.changes", "flows"};
+
+// --- messages ----------------------------------------------------------
+
+struct Source {
+  std::string name;  // file, or "--set"
+  bool is_set = false;
+};
+
+std::string Where(const Source& src, const toml::node* node) {
+  if (src.is_set || node == nullptr || !node->source().begin) return src.name;
+  return src.name + ":" + std::to_string(node->source().begin.line);
+}
+
+[[noreturn]] void Fail(const Source& src, const toml::node* node, const std::string& key,
+                       const std::string& what) {
+  throw ScenarioError(Where(src, node) + ": " + key + ": " + what);
+}
+
+std::string FormatDouble(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// Integers print as integers; TOML integers are int64, so that is the top.
+std::string FormatBound(double v, bool integer) {
+  if (!integer) return FormatDouble(v);
+  if (v >= 9.2e18) return "9223372036854775807";
+  return std::to_string(static_cast<int64_t>(v));
+}
+
+std::string DescribeRange(const Range& r, bool integer) {
+  const std::string kind = integer ? "an integer" : "a number";
+  const bool lo = std::isfinite(r.lo), hi = std::isfinite(r.hi);
+  if (lo && hi && !r.lo_open && !r.hi_open) {
+    return kind + " in " + FormatBound(r.lo, integer) + ".." + FormatBound(r.hi, integer);
+  }
+  std::string out = kind;
+  if (lo) out += (r.lo_open ? " > " : " >= ") + FormatBound(r.lo, integer);
+  if (lo && hi) out += " and";
+  if (hi) out += (r.hi_open ? " < " : " <= ") + FormatBound(r.hi, integer);
+  return out;
+}
+
+bool InRange(double v, const Range& r) {
+  if (r.lo_open ? !(v > r.lo) : !(v >= r.lo)) return false;
+  if (r.hi_open ? !(v < r.hi) : !(v <= r.hi)) return false;
+  return true;
+}
+
+// What a key takes, for messages and docs.
+template <class T>
+std::string Allowed(const Field<T>& f) {
+  T probe{};
+  return std::visit(
+      [&](auto* p) -> std::string {
+        using V = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<V, double>) {
+          return DescribeRange(f.range, false);
+        } else if constexpr (std::is_same_v<V, Time>) {
+          return DescribeRange(f.range, false) + " (seconds)";
+        } else if constexpr (std::is_same_v<V, bool>) {
+          return "true or false";
+        } else if constexpr (std::is_same_v<V, std::string>) {
+          if (f.choices == nullptr) return "a string";
+          return "one of \"" + std::string(f.choices) + "\"";
+        } else if constexpr (NamedEnum<V>) {
+          std::string names;
+          for (const std::string& c : EnumChoices<V>()) names += (names.empty() ? "" : "|") + c;
+          return "one of \"" + names + "\"";
+        } else if constexpr (std::is_same_v<V, Vec2>) {
+          return "[x, y] (two numbers)";
+        } else if constexpr (std::is_same_v<V, std::vector<Vec2>>) {
+          return "an array of [x, y] points";
+        } else if constexpr (std::is_same_v<V, std::vector<uint32_t>>) {
+          return "an array of integers >= 0";
+        } else {
+          Range r = f.range;
+          r.lo = std::max(r.lo, static_cast<double>(std::numeric_limits<V>::min()));
+          r.hi = std::min(r.hi, static_cast<double>(std::numeric_limits<V>::max()));
+          return DescribeRange(r, true);
+        }
+      },
+      f.ref(probe));
+}
+
+// --- reading values ----------------------------------------------------
+
+std::optional<double> Number(const toml::node& n) {
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+  if (const auto* d = n.as_floating_point()) return d->get();
+  return std::nullopt;
+}
+
+std::optional<Vec2> Point(const toml::node& n) {
+  const auto* a = n.as_array();
+  if (a == nullptr || a->size() != 2) return std::nullopt;
+  const auto x = Number(*a->get(0)), y = Number(*a->get(1));
+  if (!x || !y || !std::isfinite(*x) || !std::isfinite(*y)) return std::nullopt;
+  return Vec2{*x, *y};
+}
+
+template <class T>
+void SetField(T& target, const Field<T>& f, const toml::node& n, const Source& src,
+              const std::string& key) {
+  auto wrong = [&](const std::string& allowed) {
+    Fail(src, &n, key, std::string("got ") + TomlTypeName(n) + "; allowed: " + allowed);
+  };
+  std::visit(
+      [&](auto* p) {
+        using V = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<V, double> || std::is_same_v<V, Time>) {
+          const auto v = Number(n);
+          if (!v) wrong(Allowed(f));
+          if (!std::isfinite(*v) || !InRange(*v, f.range)) {
+            Fail(src, &n, key, FormatDouble(*v) + " is out of range; allowed: " + Allowed(f));
+          }
+          if constexpr (std::is_same_v<V, double>) {
+            *p = *v;
+          } else {
+            if (std::abs(*v) > 9.2e9) {
+              Fail(src, &n, key, FormatDouble(*v) + " s is too long; allowed: at most 9.2e9 s");
+            }
+            *p = Seconds(*v);
+          }
+        } else if constexpr (std::is_same_v<V, bool>) {
+          const auto* b = n.as_boolean();
+          if (b == nullptr) wrong("true or false");
+          *p = b->get();
+        } else if constexpr (std::is_same_v<V, std::string>) {
+          const auto* s = n.as_string();
+          if (s == nullptr) wrong(Allowed(f));
+          const std::string v = s->get();
+          if (f.choices != nullptr) {
+            std::set<std::string> ok;
+            std::stringstream ss(f.choices);
+            for (std::string c; std::getline(ss, c, '|');) ok.insert(c);
+            if (!ok.count(v)) Fail(src, &n, key, "\"" + v + "\" is not allowed; " + Allowed(f));
+          }
+          *p = v;
+        } else if constexpr (NamedEnum<V>) {
+          // The enum's own name table (EnumNames) is the list of choices.
+          const auto* s = n.as_string();
+          if (s == nullptr) wrong(Allowed(f));
+          const auto v = ParseEnum<V>(s->get());
+          if (!v) Fail(src, &n, key, "\"" + s->get() + "\" is not allowed; " + Allowed(f));
+          *p = *v;
+        } else if constexpr (std::is_same_v<V, Vec2>) {
+          const auto v = Point(n);
+          if (!v) wrong("[x, y] (two finite numbers)");
+          *p = *v;
+        } else if constexpr (std::is_same_v<V, std::vector<Vec2>>) {
+          const auto* a = n.as_array();
+          if (a == nullptr) wrong("an array of [x, y] points");
+          std::vector<Vec2> out;
+          for (size_t i = 0; i < a->size(); ++i) {
+            const auto v = Point(*a->get(i));
+            if (!v) {
+              Fail(src, a->get(i), key + "[" + std::to_string(i) + "]",
+                   "not a point; allowed: [x, y] (two finite numbers)");
+            }
+            out.push_back(*v);
+          }
+          *p = std::move(out);
+        } else if constexpr (std::is_same_v<V, std::vector<uint32_t>>) {
+          const auto* a = n.as_array();
+          if (a == nullptr) wrong("an array of integers >= 0");
+          std::vector<uint32_t> out;
+          for (size_t i = 0; i < a->size(); ++i) {
+            const auto* v = a->get(i)->as_integer();
+            if (v == nullptr || v->get() < 0 || v->get() > 0xffffffffLL) {
+              Fail(src, a->get(i), key + "[" + std::to_string(i) + "]",
+                   "allowed: an integer in 0..4294967295");
+            }
+            out.push_back(static_cast<uint32_t>(v->get()));
+          }
+          *p = std::move(out);
+        } else {
+          const auto* i = n.as_integer();
+          if (i == nullptr) wrong(Allowed(f));
+          const int64_t v = i->get();
+          Range r = f.range;
+          r.lo = std::max(r.lo, static_cast<double>(std::numeric_limits<V>::min()));
+          r.hi = std::min(r.hi, static_cast<double>(std::numeric_limits<V>::max()));
+          // uint64 fields: TOML integers are int64, so the top half is unreachable anyway.
+          if (!InRange(static_cast<double>(v), r) || (std::is_unsigned_v<V> && v < 0)) {
+            Fail(src, &n, key, std::to_string(v) + " is out of range; allowed: " + Allowed(f));
+          }
+          *p = static_cast<V>(v);
+        }
+      },
+      f.ref(target));
+}
+
+template <class T>
+const Field<T>* FindField(const std::vector<Field<T>>& fields, std::string_view key) {
+  for (const auto& f : fields) {
+    if (key == f.key) return &f;
+  }
+  return nullptr;
+}
+
+// The keys that may follow `prefix` (one component), for "allowed here".
+template <class T>
+std::string KeysBelow(const std::vector<Field<T>>& fields, const std::string& prefix,
+                      bool with_lists) {
+  std::vector<std::string> names;
+  auto add = [&](std::string_view key) {
+    if (!prefix.empty() && (key.substr(0, prefix.size()) != prefix || key.size() <= prefix.size() ||
+                            key[prefix.size()] != '.')) {
+      return;
+    }
+    std::string_view rest = prefix.empty() ? key : key.substr(prefix.size() + 1);
+    std::string next(rest.substr(0, rest.find('.')));
+    if (std::find(names.begin(), names.end(), next) == names.end()) names.push_back(next);
+  };
+  for (const auto& f : fields) add(f.key);
+  if (with_lists) {
+    for (const char* l : kListKeys) add(l);
+    add("base");
+  }
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+bool IsList(std::string_view key) {
+  return std::any_of(std::begin(kListKeys), std::end(kListKeys),
+                     [&](const char* l) { return key == l; });
+}
+
+bool IsTablePrefix(std::string_view key) {
+  auto below = [&](std::string_view k) {
+    return k.size() > key.size() && k.substr(0, key.size()) == key && k[key.size()] == '.';
+  };
+  for (const auto& f : ScenarioFields()) {
+    if (below(f.key)) return true;
+  }
+  return std::any_of(std::begin(kListKeys), std::end(kListKeys), below);
+}
+
+// Positions of the keys a file set, for mapping Validate()'s messages.
+using KeyLines = std::map<std::string, const toml::node*>;
+
+template <class T>
+void ApplyItem(T& item, const std::vector<Field<T>>& fields, const toml::table& t,
+               const std::string& prefix, const Source& src, KeyLines* lines) {
+  for (const auto& [k, node] : t) {
+    const std::string name(k.str());
+    const auto* f = FindField(fields, name);
+    if (f == nullptr) {
+      Fail(src, &node, prefix + "." + name,
+           "unknown key; allowed here: " + KeysBelow(fields, "", false));
+    }
+    SetField(item, *f, node, src, prefix + "." + name);
+    if (lines) (*lines)[prefix + "." + name] = &node;
+  }
+}
+
+template <class T>
+void ApplyList(std::vector<T>& list, const std::vector<Field<T>>& fields, const toml::node& n,
+               const std::string& key, const Source& src, KeyLines* lines) {
+  const auto* a = n.as_array();
+  if (a == nullptr) {
+    Fail(src, &n, key,
+         std::string("got ") + TomlTypeName(n) + "; allowed: an array of tables ([[" + key +
+             "]] sections or [{...}, ...]) with keys " + KeysBelow(fields, "", false));
+  }
+  std::vector<T> out;
+  for (size_t i = 0; i < a->size(); ++i) {
+    const std::string item_key = key + "." + std::to_string(i);
+    const auto* t = a->get(i)->as_table();
+    if (t == nullptr) Fail(src, a->get(i), item_key, "allowed: a table");
+    T item{};
+    ApplyItem(item, fields, *t, item_key, src, lines);
+    if (lines) (*lines)[item_key] = a->get(i);
+    out.push_back(std::move(item));
+  }
+  list = std::move(out);
+}
+
+void ApplyListKey(SwarmScenario& s, const std::string& key, const toml::node& n, const Source& src,
+                  KeyLines* lines) {
+  if (key == "world.obstacles") return ApplyList(s.obstacles, ObstacleFields(), n, key, src, lines);
+  if (key == "world.threats") return ApplyList(s.threats, ThreatFields(), n, key, src, lines);
+  if (key == "target.changes") {
+    return ApplyList(s.target_changes, TargetChangeFields(), n, key, src, lines);
+  }
+  ApplyList(s.flows, FlowFields(), n, key, src, lines);
+}
+
+void ApplyTable(SwarmScenario& s, const toml::table& t, const std::string& prefix,
+                const Source& src, KeyLines* lines) {
+  for (const auto& [k, node] : t) {
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (key == "base") continue;  // handled by the caller
+    if (lines) (*lines)[key] = &node;
+    if (const auto* f = FindField(ScenarioFields(), key)) {
+      SetField(s, *f, node, src, key);
+    } else if (IsList(key)) {
+      ApplyListKey(s, key, node, src, lines);
+    } else if (IsTablePrefix(key)) {
+      const auto* sub = node.as_table();
+      if (sub == nullptr) {
+        Fail(src, &node, key,
+             std::string("got ") + TomlTypeName(node) + "; allowed: a table with keys " +
+                 KeysBelow(ScenarioFields(), key, true));
+      }
+      ApplyTable(s, *sub, key, src, lines);
+    } else {
+      Fail(src, &node, key,
+           "unknown key; allowed here: " + KeysBelow(ScenarioFields(), prefix, true));
+    }
+  }
+}
+
+// The controller's slot is the snapshot (SwarmScenario: "step.slot is the
+// control slot (= snapshot length below)").
+void Finalize(SwarmScenario& s) { s.step.slot = Seconds(s.snapshot); }
+
+// "key.N.field" into a list item.
+template <class T>
+bool SetListItem(std::vector<T>& list, const std::vector<Field<T>>& fields,
+                 const std::string& list_key, const std::string& key, const toml::node& n,
+                 const Source& src) {
+  if (key.rfind(list_key + ".", 0) != 0) return false;
+  const std::string rest = key.substr(list_key.size() + 1);
+  const size_t dot = rest.find('.');
+  const std::string index_text = rest.substr(0, dot);
+  size_t index = 0;
+  const auto r = std::from_chars(index_text.data(), index_text.data() + index_text.size(), index);
+  if (r.ec != std::errc() || r.ptr != index_text.data() + index_text.size()) {
+    Fail(src, nullptr, key, "expected " + list_key + ".N.KEY with N a list index");
+  }
+  if (index >= list.size()) {
+    Fail(src, nullptr, key,
+         "index " + index_text + " is out of range; the scenario has " +
+             std::to_string(list.size()) + " (indices from 0)");
+  }
+  if (dot == std::string::npos) {
+    const auto* t = n.as_table();
+    if (t == nullptr) Fail(src, &n, key, "allowed: a table {key = value, ...}");
+    ApplyItem(list[index], fields, *t, key, src, nullptr);
+    return true;
+  }
+  const std::string field = rest.substr(dot + 1);
+  const auto* f = FindField(fields, field);
+  if (f == nullptr) {
+    Fail(src, nullptr, key, "unknown key; allowed here: " + KeysBelow(fields, "", false));
+  }
+  SetField(list[index], *f, n, src, key);
+  return true;
+}
+
+// --- writing -----------------------------------------------------------
+
+std::string Quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string FormatPoint(Vec2 p) { return "[" + FormatDouble(p.x) + ", " + FormatDouble(p.y) + "]"; }
+
+// The value as text; TOML syntax if `toml`, else plain (strings unquoted).
+std::string FormatRef(const Ref& ref, bool toml) {
+  return std::visit(
+      [&](auto* p) -> std::string {
+        using V = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<V, double>) {
+          return FormatDouble(*p);
+        } else if constexpr (std::is_same_v<V, Time>) {
+          return FormatDouble(p->Seconds());
+        } else if constexpr (std::is_same_v<V, bool>) {
+          return *p ? "true" : "false";
+        } else if constexpr (std::is_same_v<V, std::string>) {
+          return toml ? Quote(*p) : *p;
+        } else if constexpr (NamedEnum<V>) {
+          const std::string v(EnumToString(*p));
+          return toml ? Quote(v) : v;
+        } else if constexpr (std::is_same_v<V, Vec2>) {
+          return FormatPoint(*p);
+        } else if constexpr (std::is_same_v<V, std::vector<Vec2>>) {
+          std::string out = "[";
+          for (size_t i = 0; i < p->size(); ++i) out += (i ? ", " : "") + FormatPoint((*p)[i]);
+          return out + "]";
+        } else if constexpr (std::is_same_v<V, std::vector<uint32_t>>) {
+          std::string out = "[";
+          for (size_t i = 0; i < p->size(); ++i) out += (i ? ", " : "") + std::to_string((*p)[i]);
+          return out + "]";
+        } else {
+          return std::to_string(
+              static_cast<std::conditional_t<std::is_signed_v<V>, int64_t, uint64_t>>(*p));
+        }
+      },
+      ref);
+}
+
+template <class T>
+void AppendItems(std::vector<std::pair<std::string, std::string>>& out, std::vector<T> list,
+                 const std::vector<Field<T>>& fields, const std::string& key) {
+  for (size_t i = 0; i < list.size(); ++i) {
+    for (const auto& f : fields) {
+      out.emplace_back(key + "." + std::to_string(i) + "." + f.key,
+                       FormatRef(f.ref(list[i]), false));
+    }
+  }
+}
+
+template <class T>
+void AppendTomlItems(std::string& out, std::vector<T> list, const std::vector<Field<T>>& fields,
+                     const std::string& key) {
+  for (auto& item : list) {
+    out += "\n[[" + key + "]]\n";
+    for (const auto& f : fields)
+      out += std::string(f.key) + " = " + FormatRef(f.ref(item), true) + "\n";
+  }
+}
+
+template <class T>
+void AppendKeyDocs(std::vector<KeyInfo>& out, const std::vector<Field<T>>& fields,
+                   const std::string& prefix) {
+  for (const auto& f : fields) {
+    out.push_back({prefix + f.key, Allowed(f), f.help});
+  }
+}
+
+std::string Trim(std::string_view s) {
+  const size_t b = s.find_first_not_of(" \t");
+  if (b == std::string_view::npos) return "";
+  const size_t e = s.find_last_not_of(" \t");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+SwarmScenario Base(const toml::table& t, const Source& src) {
+  const toml::node* base = t.get("base");
+  if (base == nullptr) return SwarmScenario{};
+  const auto* name = base->as_string();
+  std::string names;
+  for (const auto& b : BuiltinScenarios())
+    names += (names.empty() ? "" : ", ") + std::string(b.name);
+  if (name == nullptr) Fail(src, base, "base", "allowed: a built-in scenario name: " + names);
+  auto s = FindBuiltin(name->get());
+  if (!s) Fail(src, base, "base", "\"" + name->get() + "\" is not a built-in; allowed: " + names);
+  return *s;
+}
+
+}  // namespace
+
+std::vector<BuiltinScenario> BuiltinScenarios() {
+  return {
+      {"fig2", 2, "paper Fig. 2: Algorithm 1 (local sensing), 4 vehicles, obstacles, threats"},
+      {"fig3", 3, "paper Fig. 3: as Fig. 2 with larger obstacles (deeper shadowing)"},
+      {"fig4", 4, "paper Fig. 4: Algorithm 2 (collaborative knowledge exchange)"},
+      {"fig5", 5, "paper Fig. 5: the server changes the target mid-run"},
+  };
+}
+
+std::optional<SwarmScenario> FindBuiltin(std::string_view name) {
+  for (const auto& b : BuiltinScenarios()) {
+    if (name == b.name) {
+      SwarmScenario s = PaperScenario(b.figure);
+      s.name = b.name;
+      return s;
+    }
+  }
+  return std::nullopt;
+}
+
+void ApplySet(SwarmScenario& s, std::string_view assignment) {
+  const Source src{"--set", true};
+  const size_t eq = assignment.find('=');
+  if (eq == std::string_view::npos) {
+    throw ScenarioError("--set: " + std::string(assignment) +
+                        ": expected KEY=VALUE (e.g. --set controller.algorithm=2)");
+  }
+  const std::string key = Trim(assignment.substr(0, eq));
+  const std::string value = Trim(assignment.substr(eq + 1));
+  if (key.empty()) throw ScenarioError("--set: " + std::string(assignment) + ": empty key");
+  // The value in TOML syntax; a bare word (80211a, inband) is a string.
+  toml::table holder;
+  try {
+    holder = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    holder = toml::table{{"v", value}};
+  }
+  const toml::node& n = *holder.get("v");
+  if (key == "base")
+    Fail(src, nullptr, key, "base cannot be overridden; name the scenario instead");
+  if (const auto* f = FindField(ScenarioFields(), key)) {
+    SetField(s, *f, n, src, key);
+  } else if (IsList(key)) {
+    ApplyListKey(s, key, n, src, nullptr);
+  } else if (SetListItem(s.obstacles, ObstacleFields(), "world.obstacles", key, n, src) ||
+             SetListItem(s.threats, ThreatFields(), "world.threats", key, n, src) ||
+             SetListItem(s.target_changes, TargetChangeFields(), "target.changes", key, n, src) ||
+             SetListItem(s.flows, FlowFields(), "flows", key, n, src)) {
+  } else if (IsTablePrefix(key)) {
+    const auto* t = n.as_table();
+    if (t == nullptr) {
+      Fail(src, nullptr, key,
+           "is a table; allowed keys below it: " + KeysBelow(ScenarioFields(), key, true));
+    }
+    ApplyTable(s, *t, key, src, nullptr);
+  } else {
+    const size_t dot = key.rfind('.');
+    const std::string parent = dot == std::string::npos ? "" : key.substr(0, dot);
+    Fail(src, nullptr, key,
+         "unknown key; allowed" + (parent.empty() ? std::string("") : " under " + parent) + ": " +
+             (parent.empty() || IsTablePrefix(parent) ? KeysBelow(ScenarioFields(), parent, true)
+                                                      : KeysBelow(ScenarioFields(), "", true)));
+  }
+  Finalize(s);
+}
+
+void ValidateScenario(const SwarmScenario& s, std::string_view source) {
+  try {
+    s.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(std::string(source) + ": " + e.what());
+  }
+}
+
+namespace {
+
+// Validate() starts its message with the field ("vehicles[2]: ...",
+// "target.changes[0].target.center: ..."); point at the line of that key,
+// or of the nearest enclosing key the file set.
+void ValidateWithLines(const SwarmScenario& s, const Source& src, const KeyLines& lines) {
+  try {
+    s.Validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    std::string field;  // "vehicles[2]" -> "vehicles.2"
+    for (char c : msg.substr(0, msg.find(": "))) {
+      if (c == '[') {
+        field += '.';
+      } else if (c != ']') {
+        field += c;
+      }
+    }
+    if (field.rfind("vehicles", 0) == 0) field.insert(8, ".starts");
+    for (std::string key = field; !key.empty();) {
+      if (const auto it = lines.find(key); it != lines.end()) {
+        throw ScenarioError(Where(src, it->second) + ": " + msg);
+      }
+      const size_t dot = key.rfind('.');
+      key = dot == std::string::npos ? "" : key.substr(0, dot);
+    }
+    throw ScenarioError(src.name + ": " + msg);
+  }
+}
+
+}  // namespace
+
+SwarmScenario ParseScenario(std::string_view text, std::string_view source,
+                            const std::vector<std::string>& sets) {
+  const Source src{std::string(source), false};
+  toml::table t;
+  try {
+    t = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(src.name + ":" + std::to_string(e.source().begin.line) + ":" +
+                        std::to_string(e.source().begin.column) +
+                        ": TOML syntax error: " + std::string(e.description()));
+  }
+  SwarmScenario s = Base(t, src);
+  if (t.get("base") != nullptr && t.get("name") == nullptr) s.name = std::string(source);
+  if (t.get("base") == nullptr && t.get("name") == nullptr) s.name = std::string(source);
+  KeyLines lines;
+  ApplyTable(s, t, "", src, &lines);
+  Finalize(s);
+  for (const auto& a : sets) ApplySet(s, a);
+  ValidateWithLines(s, src, lines);
+  return s;
+}
+
+SwarmScenario LoadScenario(const std::string& name_or_path, const std::vector<std::string>& sets) {
+  if (auto s = FindBuiltin(name_or_path)) {
+    for (const auto& a : sets) ApplySet(*s, a);
+    ValidateScenario(*s, name_or_path);
+    return *s;
+  }
+  std::ifstream in(name_or_path, std::ios::binary);
+  if (!in) {
+    std::string names;
+    for (const auto& b : BuiltinScenarios())
+      names += (names.empty() ? "" : ", ") + std::string(b.name);
+    throw ScenarioError(name_or_path + ": no such scenario file, and not a built-in (" + names +
+                        ")");
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseScenario(ss.str(), name_or_path, sets);
+}
+
+std::vector<std::pair<std::string, std::string>> EffectiveParams(const SwarmScenario& scenario) {
+  SwarmScenario s = scenario;  // the refs need a mutable object
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& f : ScenarioFields()) out.emplace_back(f.key, FormatRef(f.ref(s), false));
+  AppendItems(out, s.obstacles, ObstacleFields(), "world.obstacles");
+  AppendItems(out, s.threats, ThreatFields(), "world.threats");
+  AppendItems(out, s.target_changes, TargetChangeFields(), "target.changes");
+  AppendItems(out, s.flows, FlowFields(), "flows");
+  return out;
+}
+
+std::string ToToml(const SwarmScenario& scenario) {
+  SwarmScenario s = scenario;
+  std::string out = "# swarmnet scenario (docs/CLI.md lists every key)\n";
+  std::vector<std::string> sections;
+  std::map<std::string, std::string> bodies;
+  for (const auto& f : ScenarioFields()) {
+    const std::string key = f.key;
+    const size_t dot = key.rfind('.');
+    const std::string section = dot == std::string::npos ? "" : key.substr(0, dot);
+    const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
+    if (!bodies.count(section)) sections.push_back(section);
+    bodies[section] += name + " = " + FormatRef(f.ref(s), true) + "\n";
+  }
+  for (const auto& section : sections) {
+    if (!section.empty()) out += "\n[" + section + "]\n";
+    out += bodies[section];
+  }
+  AppendTomlItems(out, s.obstacles, ObstacleFields(), "world.obstacles");
+  AppendTomlItems(out, s.threats, ThreatFields(), "world.threats");
+  AppendTomlItems(out, s.target_changes, TargetChangeFields(), "target.changes");
+  AppendTomlItems(out, s.flows, FlowFields(), "flows");
+  return out;
+}
+
+std::string AlgorithmName(const SwarmScenario& s) {
+  if (s.algorithm == 1) return "alg1";
+  return s.exchange == ExchangeMode::kInband ? "alg2-inband" : "alg2-ideal";
+}
+
+std::vector<KeyInfo> DocumentedKeys() {
+  std::vector<KeyInfo> out;
+  AppendKeyDocs(out, ScenarioFields(), "");
+  AppendKeyDocs(out, ObstacleFields(), "world.obstacles.N.");
+  AppendKeyDocs(out, ThreatFields(), "world.threats.N.");
+  AppendKeyDocs(out, TargetChangeFields(), "target.changes.N.");
+  AppendKeyDocs(out, FlowFields(), "flows.N.");
+  return out;
+}
+
+}  // namespace swarmnet::scenario

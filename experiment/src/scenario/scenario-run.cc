@@ -1,0 +1,58 @@
+#include "swarmnet/experiment/scenario/scenario-run.h"
+
+#include <string>
+#include <vector>
+
+#include "swarmnet/experiment/scenario/scenario-file.h"
+#include "swarmnet/experiment/version.h"
+
+namespace swarmnet::scenario {
+
+results::RunRecord ToRunRecord(const SwarmScenario& s, const SwarmResult& r,
+                               const std::string& label) {
+  results::RunRecord rec;
+  rec.scenario = label;
+  rec.algorithm = AlgorithmName(s);
+  rec.seed = s.seed;
+  rec.run = s.run;
+  rec.sim_time_s = r.sim_time_s;
+  rec.wall_time_s = r.wall_time_s;
+  rec.events = r.events;
+  rec.swarmnet_version = SwarmnetVersion();
+  rec.params = EffectiveParams(s);
+  auto i = [](uint32_t v) { return static_cast<int>(v); };
+  for (const auto& f : r.flows) {
+    rec.flows.push_back(
+        {i(f.id), i(f.src), i(f.dst), f.tx_packets, f.rx_packets, f.rx_bytes, f.mean_delay_s});
+  }
+  for (const auto& f : r.flow_snapshots) {
+    rec.flow_snapshots.push_back(
+        {i(f.flow_id), i(f.snapshot), f.t_start_s, f.t_end_s, f.rx_bytes, f.throughput_bps});
+  }
+  for (const auto& t : r.trajectories) {
+    rec.trajectories.push_back({i(t.node), i(t.snapshot), t.t_s, t.x, t.y, t.alive});
+  }
+  for (const auto& e : r.vehicle_events) rec.vehicle_events.push_back({i(e.node), e.t_s, e.kind});
+  for (const auto& n : r.node_stats)
+    rec.node_stats.push_back({i(n.node), n.layer, n.name, n.value});
+  for (const auto& w : r.world) rec.world.push_back({w.kind, w.id, w.x, w.y, w.radius, w.geometry});
+  return rec;
+}
+
+SwarmScenario ScenarioForSpec(const results::RunSpec& spec) {
+  std::vector<std::string> sets;
+  for (const auto& [name, value] : spec.params) sets.push_back(name + "=" + value);
+  sets.push_back("run.seed=" + std::to_string(spec.seed));
+  sets.push_back("run.run=" + std::to_string(spec.run));
+  return LoadScenario(spec.scenario, sets);
+}
+
+results::RunRecord RunSpecScenario(const results::RunSpec& spec) {
+  const SwarmScenario s = ScenarioForSpec(spec);
+  const SwarmResult r = RunSwarmScenario(s);
+  results::RunRecord rec = ToRunRecord(s, r, spec.scenario);
+  rec.started_at = "";  // GuardedRun fills it
+  return rec;
+}
+
+}  // namespace swarmnet::scenario

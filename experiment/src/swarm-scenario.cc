@@ -1,0 +1,130 @@
+#include "swarmnet/experiment/swarm-scenario.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "swarmnet/core/geometry/obstacle.h"
+
+namespace swarmnet {
+
+namespace {
+
+[[noreturn]] void Bad(const std::string& field, const std::string& what) {
+  throw std::invalid_argument(field + ": " + what);
+}
+void Positive(double v, const std::string& field) {
+  if (!(v > 0) || !std::isfinite(v))
+    Bad(field, "must be a finite number > 0, got " + std::to_string(v));
+}
+void NonNegative(double v, const std::string& field) {
+  if (!(v >= 0) || !std::isfinite(v))
+    Bad(field, "must be a finite number >= 0, got " + std::to_string(v));
+}
+bool Inside(const Rect& r, Vec2 p) {
+  return p.x >= r.min.x && p.x <= r.max.x && p.y >= r.min.y && p.y <= r.max.y;
+}
+std::string Str(Vec2 p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; }
+
+}  // namespace
+
+void SwarmScenario::Validate() const {
+  if (!(area.Width() > 0) || !(area.Height() > 0))
+    Bad("world.area", "width and height must be > 0");
+  Positive(detection_range, "world.detection_range");
+  Positive(kill_radius, "world.kill_radius");
+  if (kill_radius >= detection_range) {
+    Bad("world.kill_radius",
+        "must be smaller than world.detection_range (a threat must be seen "
+        "before it can destroy)");
+  }
+  std::vector<Obstacle> obs;
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    const std::string f = "world.obstacles[" + std::to_string(i) + "]";
+    try {
+      obs.push_back(obstacles[i].vertices.empty()
+                        ? Obstacle::Circle(obstacles[i].center, obstacles[i].radius)
+                        : Obstacle::Polygon(obstacles[i].vertices));
+    } catch (const std::invalid_argument& e) {
+      Bad(f, e.what());
+    }
+  }
+  for (size_t i = 0; i < threats.size(); ++i) {
+    const std::string f = "world.threats[" + std::to_string(i) + "]";
+    Positive(threats[i].radius, f + ".radius");
+    if (threats[i].speed_change_interval < 0) Bad(f + ".speed_change_interval", "must be >= 0");
+    if (threats[i].speed_change_interval > 0 && !(threats[i].omega_max >= threats[i].omega_min)) {
+      Bad(f + ".omega_max", "must be >= omega_min");
+    }
+  }
+  auto check_target = [&](const TargetSpec& t, const std::string& f) {
+    if (!Inside(area, t.center)) Bad(f + ".center", Str(t.center) + " is outside the area");
+    NonNegative(t.radius, f + ".radius");
+  };
+  check_target(target, "target");
+  for (size_t i = 0; i < target_changes.size(); ++i) {
+    const std::string f = "target.changes[" + std::to_string(i) + "]";
+    NonNegative(target_changes[i].time, f + ".time");
+    check_target(target_changes[i].target, f + ".target");
+    for (uint32_t v : target_changes[i].notify) {
+      if (v >= vehicles.size()) {
+        Bad(f + ".notify", "vehicle " + std::to_string(v) + " does not exist (0.." +
+                               std::to_string(vehicles.size()) + " - 1)");
+      }
+    }
+  }
+  if (vehicles.empty()) Bad("vehicles", "at least one vehicle is needed");
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    const std::string f = "vehicles[" + std::to_string(i) + "]";
+    if (!Inside(area, vehicles[i])) Bad(f, Str(vehicles[i]) + " is outside the area");
+    for (size_t k = 0; k < obs.size(); ++k) {
+      if (obs[k].Contains(vehicles[i])) {
+        Bad(f, Str(vehicles[i]) + " is inside world.obstacles[" + std::to_string(k) + "]");
+      }
+    }
+  }
+  if (!Inside(area, server)) Bad("world.server", Str(server) + " is outside the area");
+  if (algorithm != 1 && algorithm != 2) Bad("controller.algorithm", "must be 1 or 2");
+  Positive(step.gain, "controller.step.gain");
+  Positive(step.max_speed, "controller.step.max_speed");
+  Positive(knowledge_max_age, "controller.knowledge_max_age");
+  NonNegative(kill_check_interval, "world.kill_check_interval");
+  if (ideal_hops_per_slot < 1) Bad("exchange.ideal_hops_per_slot", "must be >= 1");
+  if (!(ideal_min_success > 0 && ideal_min_success <= 1)) {
+    Bad("exchange.ideal_min_success", "must be in (0, 1]");
+  }
+  Positive(snapshot, "run.snapshot");
+  if (!(inband_window > 0 && inband_window < snapshot)) {
+    Bad("exchange.inband_window", "must be in (0, run.snapshot)");
+  }
+  if (standard != "80211b" && standard != "80211a" && standard != "80211g") {
+    Bad("radio.standard", "must be one of 80211b, 80211a, 80211g (got \"" + standard + "\")");
+  }
+  Positive(data_rate_mbps, "radio.data_rate_mbps");
+  Positive(control_rate_mbps, "radio.control_rate_mbps");
+  NonNegative(log_distance_exponent, "radio.log_distance_exponent");
+  NonNegative(shadowing_sigma_db, "radio.shadowing_sigma_db");
+  try {
+    dsr.Validate();
+  } catch (const std::invalid_argument& e) {
+    Bad("dsr", e.what());
+  }
+  for (size_t i = 0; i < flows.size(); ++i) {
+    const std::string f = "flows[" + std::to_string(i) + "]";
+    if (flows[i].src >= vehicles.size() || flows[i].dst >= vehicles.size()) {
+      Bad(f, "src and dst must name vehicles 0.." + std::to_string(vehicles.size() - 1));
+    }
+    if (flows[i].src == flows[i].dst) Bad(f, "src and dst must differ");
+    if (flows[i].payload_bytes < 1 || flows[i].payload_bytes > 1400) {
+      Bad(f + ".payload_bytes", "must be 1..1400");
+    }
+    Positive(flows[i].rate_bps, f + ".rate_bps");
+    NonNegative(flows[i].start, f + ".start");
+    for (size_t j = 0; j < i; ++j) {
+      if (flows[j].id == flows[i].id) Bad(f + ".id", "flow ids must be unique");
+    }
+  }
+  Positive(duration, "run.duration");
+}
+
+}  // namespace swarmnet

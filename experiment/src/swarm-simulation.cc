@@ -1,0 +1,313 @@
+// RunSwarmScenario: a SwarmScenario made into one simulation, in the order
+// an ns-3 script would build it: world, nodes and their mobility, wifi
+// (channel with the world's obstacles), internet stack + DSR, controller,
+// flows, traces; run; collect.
+#include "swarmnet/experiment/swarm-simulation.h"
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+
+#include "swarmnet/control/world.h"
+#include "swarmnet/core/simulation.h"
+#include "swarmnet/mobility/circular-orbit-mobility.h"
+#include "swarmnet/mobility/mobility-helper.h"
+#include "swarmnet/routing/apps/flow-helper.h"
+#include "swarmnet/routing/helper/dsr-helper.h"
+#include "swarmnet/routing/helper/internet-stack-helper.h"
+#include "swarmnet/routing/stats/flow-monitor.h"
+#include "swarmnet/swarm/controller-helper.h"
+#include "swarmnet/swarm/ideal-exchange.h"
+#include "swarmnet/swarm/inband-exchange.h"
+#include "swarmnet/swarm/swarm-controller.h"
+#include "swarmnet/wifi/channel/wifi-link-budget.h"
+#include "swarmnet/wifi/helper/wifi-helper.h"
+#include "swarmnet/wifi/trace/pcap-tap.h"
+
+namespace swarmnet {
+
+namespace {
+
+WifiStandard StandardOf(const std::string& s) {
+  if (s == "80211a") return WifiStandard::k80211a;
+  if (s == "80211g") return WifiStandard::k80211g;
+  return WifiStandard::k80211b;
+}
+
+// One node_stats row per counter, named by the counters' own field table.
+template <DescribedCounters C>
+void AddStats(SwarmResult& r, uint32_t node, const char* layer, const C& c) {
+  ForEachCounter(c, [&](std::string_view name, uint64_t v) {
+    r.node_stats.push_back({node, layer, std::string(name), static_cast<double>(v)});
+  });
+}
+
+void AddMacStats(SwarmResult& r, uint32_t node, const DcfMac::Counters& c) {
+  auto add = [&](const char* name, uint64_t v) {
+    r.node_stats.push_back({node, "mac", name, static_cast<double>(v)});
+  };
+  add("data_tx", c.data_tx);
+  add("broadcast_tx", c.broadcast_tx);
+  add("unicast_delivered", c.unicast_delivered);
+  add("retries", c.retries);
+  add("ack_timeouts", c.ack_timeouts);
+  add("drop_queue_full", c.drop_queue_full);
+  add("drop_retry_limit", c.drop_retry_limit);
+  add("rx_data", c.rx_data);
+  add("rx_errors", c.rx_errors);
+}
+
+}  // namespace
+
+struct SwarmSimulation::State {
+  SwarmScenario sc;
+  std::chrono::steady_clock::time_point wall0;
+  SwarmResult result;
+  std::unique_ptr<WifiLinkBudget> link_budget;  // the ideal exchange's; outlives sim
+  Simulation sim;
+  World world;
+  std::vector<std::unique_ptr<CircularOrbitMobility>> threats;
+  uint32_t n = 0;
+  NodeContainer all;
+  std::vector<ControlledMobility*> mobility;
+  std::vector<WifiNetDevice*> devices;
+  SwarmController* ctl = nullptr;
+  FlowMonitor* monitor = nullptr;
+  SwarmProgress progress;
+  bool ran = false;
+
+  explicit State(const SwarmScenario& s)
+      : sc((s.Validate(), s)),
+        wall0(std::chrono::steady_clock::now()),
+        sim({.seed = s.seed, .run = s.run}),
+        world(WorldConfig{s.area, s.detection_range, s.kill_radius}) {}
+};
+
+SwarmSimulation::~SwarmSimulation() = default;
+Simulation& SwarmSimulation::Sim() { return state_->sim; }
+SwarmController& SwarmSimulation::Controller() { return *state_->ctl; }
+
+SwarmResult RunSwarmScenario(const SwarmScenario& sc, const SwarmProgress& progress) {
+  return SwarmSimulation(sc).Run(progress);
+}
+
+SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
+    : state_(std::make_unique<State>(scenario)) {
+  State& st = *state_;
+  const SwarmScenario& sc = st.sc;
+  Simulation& sim = st.sim;
+  World& world = st.world;
+  SwarmResult& result = st.result;
+  // --- world: the same geometry the radio uses ---
+  for (const ObstacleSpec& o : sc.obstacles) {
+    world.AddObstacle(o.vertices.empty() ? Obstacle::Circle(o.center, o.radius)
+                                         : Obstacle::Polygon(o.vertices));
+  }
+  world.SetTarget(Target::Disc(sc.target.center, sc.target.radius));
+  auto& threats = st.threats;
+  for (size_t i = 0; i < sc.threats.size(); ++i) {
+    const ThreatSpec& t = sc.threats[i];
+    Orbit orbit{t.center, t.radius, t.omega, t.phase, Time()};
+    if (t.speed_change_interval > 0) {
+      threats.push_back(std::make_unique<CircularOrbitMobility>(
+          sim, sim.Stream("threat", i), orbit,
+          OrbitSpeedChanges{t.omega_min, t.omega_max, Seconds(t.speed_change_interval), false}));
+    } else {
+      threats.push_back(std::make_unique<CircularOrbitMobility>(orbit));
+    }
+    world.AddThreat([m = threats.back().get()](Time now) { return m->Position(now); });
+  }
+
+  // --- nodes: vehicles 0..n-1, then the server ---
+  const auto n = st.n = static_cast<uint32_t>(sc.vehicles.size());
+  st.all = NodeContainer::Create(sim, n + 1);
+  NodeContainer& all = st.all;
+  auto& mobility = st.mobility;
+  for (uint32_t i = 0; i < n; ++i) {
+    mobility.push_back(&InstallMobility(
+        all[i], std::make_unique<ControlledMobility>(
+                    sim, ControlledMobilityOptions{sc.vehicles[i], sc.step.max_speed, sc.area})));
+  }
+  all[n].Install<MobilityModel>(std::make_unique<ConstantPositionMobility>(sc.server));
+
+  // --- radio, network ---
+  WifiChannelHelper channel;
+  channel.law = PathLossLaw::kLogDistance;
+  channel.log_distance_exponent = sc.log_distance_exponent;
+  channel.log_distance_reference_loss_db = sc.reference_loss_db;
+  channel.shadowing_sigma_db = sc.shadowing_sigma_db;
+  channel.obstacles = sc.obstruction ? &world.obstacles() : nullptr;
+  WifiHelper wifi;
+  wifi.standard = StandardOf(sc.standard);
+  wifi.rate_mbps = sc.data_rate_mbps;
+  wifi.phy.tx_power_dbm = sc.tx_power_dbm;
+  wifi.mac.rts_threshold = sc.rts_cts ? 0 : 65535;
+  st.devices = wifi.Install(channel.Create(sim), all);
+  const auto& devices = st.devices;
+  InternetStackHelper{}.Install(all);
+  DsrHelper dsr;
+  dsr.config = sc.dsr;
+  dsr.Install(all);
+  if (!sc.pcap_dir.empty()) EnablePcap(sim, devices, sc.pcap_dir);
+
+  // --- controller ---
+  const WifiMode* control_mode = FindMode(wifi.standard, sc.control_rate_mbps);
+  if (control_mode == nullptr) {
+    throw std::invalid_argument("radio.control_rate_mbps: must be one of " +
+                                AllowedRatesText(wifi.standard));
+  }
+  std::unique_ptr<KnowledgeExchange> exchange;
+  if (sc.exchange == ExchangeMode::kIdeal) {
+    st.link_budget = std::make_unique<WifiLinkBudget>(*control_mode);
+    exchange = std::make_unique<IdealExchange>(
+        IdealExchangeConfig{st.link_budget.get(), sc.ideal_hops_per_slot, sc.ideal_min_success});
+  } else {
+    exchange = std::make_unique<InbandExchange>(
+        InbandExchangeConfig{sc.control_port, Seconds(sc.inband_window)});
+  }
+  SwarmControllerConfig cc;
+  cc.algorithm = sc.algorithm;
+  cc.weights = sc.weights;
+  cc.terms = sc.terms;
+  cc.terms.kill_radius = sc.kill_radius;
+  cc.step = sc.step;
+  cc.step.slot = Seconds(sc.snapshot);
+  cc.escape = sc.escape;
+  cc.knowledge = {Seconds(sc.knowledge_max_age), Seconds(sc.knowledge_max_age)};
+  cc.stop_when_done = sc.stop_when_done;
+  cc.kill_check_interval = Seconds(sc.kill_check_interval);
+  cc.time_limit = Seconds(sc.duration);
+  SwarmController& ctl =
+      *(st.ctl = &sim.Make<SwarmController>(sim, world, cc, std::move(exchange)));
+  NodeContainer vehicles;
+  for (uint32_t i = 0; i < n; ++i) vehicles.Add(all[i]);
+  ControllerHelper{}.Install(ctl, vehicles);
+  ctl.SetServer(all[n], *devices[n]);
+  for (const TargetChangeSpec& c : sc.target_changes) {
+    ctl.ScheduleTargetChange(Seconds(c.time), Target::Disc(c.target.center, c.target.radius),
+                             c.notify);
+  }
+
+  // --- traces: trajectories per snapshot, vehicle events ---
+  ctl.slot_begin.Connect([&st, &result, &ctl, &mobility, n](uint32_t k, Time t) {
+    for (uint32_t i = 0; i < n; ++i) {
+      const Vec2 p = mobility[i]->Position(t);
+      result.trajectories.push_back({i, k, t.Seconds(), p.x, p.y, ctl.Alive(i)});
+    }
+    if (st.progress) st.progress(k, t.Seconds());
+  });
+  ctl.destroyed.Connect([&result, &sim](uint32_t v) {
+    result.vehicle_events.push_back({v, sim.Now().Seconds(), "destroyed"});
+  });
+  ctl.target_reached.Connect([&result, &sim](uint32_t v) {
+    result.vehicle_events.push_back({v, sim.Now().Seconds(), "reached_target"});
+  });
+  ctl.target_updated.Connect([&result, &sim](uint32_t v, uint32_t) {
+    result.vehicle_events.push_back({v, sim.Now().Seconds(), "target_updated"});
+  });
+
+  // --- traffic ---
+  FlowMonitor& monitor =
+      *(st.monitor = &sim.Make<FlowMonitor>(sim, FlowMonitorConfig{Seconds(sc.snapshot)}));
+  FlowHelper flows;
+  flows.monitor = &monitor;
+  for (const FlowSpec& f : sc.flows) {
+    // Each source starts at a random offset within one packet interval: the
+    // three flows' first Route Requests would otherwise leave in the same
+    // nanosecond, collide, and retry in lock step (originated requests get
+    // no jitter, RFC 4728 §8.2.1).
+    const double interval = f.payload_bytes * 8.0 / f.rate_bps;
+    const double start = f.start + sim.Stream("flow-start", f.id).Uniform(0, interval);
+    flows.AddCbrFlow(all[f.src], all[f.dst], static_cast<uint16_t>(9000 + f.id), f.payload_bytes,
+                     f.rate_bps, Seconds(start), Seconds(f.stop < 0 ? sc.duration : f.stop), f.id);
+  }
+
+  ctl.Start();
+}
+
+SwarmResult SwarmSimulation::Run(const SwarmProgress& progress) {
+  State& st = *state_;
+  if (st.ran) throw std::logic_error("SwarmSimulation::Run: already run");
+  st.ran = true;
+  st.progress = progress;
+  const SwarmScenario& sc = st.sc;
+  Simulation& sim = st.sim;
+  SwarmResult& result = st.result;
+  SwarmController& ctl = *st.ctl;
+  FlowMonitor& monitor = *st.monitor;
+  const uint32_t n = st.n;
+  sim.RunUntil(Seconds(sc.duration));
+  const Time end = sim.Now();
+
+  // --- collect ---
+  for (const FlowSpec& f : sc.flows) {
+    const FlowStats& s = monitor.Flow(f.id);
+    result.flows.push_back(
+        {f.id, f.src, f.dst, s.tx_packets, s.rx_packets, s.rx_bytes, s.MeanDelay().Seconds()});
+    const std::vector<double> series = monitor.ThroughputSeries(f.id, end);
+    for (size_t k = 0; k < series.size(); ++k) {
+      const double t0 = static_cast<double>(k) * sc.snapshot;
+      const double t1 = std::min(t0 + sc.snapshot, end.Seconds());
+      const uint64_t bytes = k < s.rx_bytes_per_snapshot.size() ? s.rx_bytes_per_snapshot[k] : 0;
+      result.flow_snapshots.push_back({f.id, static_cast<uint32_t>(k), t0, t1, bytes, series[k]});
+    }
+  }
+  for (uint32_t i = 0; i <= n; ++i) {
+    AddMacStats(result, i, st.devices[i]->Mac().GetCounters());
+    AddStats(result, i, "dsr", DsrHelper::Get(st.all[i]).GetCounters());
+  }
+  const auto& cnt = ctl.GetCounters();
+  const auto& xcnt = ctl.Exchange().GetCounters();
+  result.node_stats.push_back(
+      {n, "control", "messages_sent", static_cast<double>(xcnt.messages_sent)});
+  result.node_stats.push_back(
+      {n, "control", "messages_received", static_cast<double>(xcnt.messages_received)});
+  result.node_stats.push_back(
+      {n, "control", "items_learned", static_cast<double>(cnt.items_learned)});
+  result.node_stats.push_back(
+      {n, "control", "escape_slots", static_cast<double>(cnt.escape_slots)});
+  for (size_t i = 0; i < sc.obstacles.size(); ++i) {
+    const ObstacleSpec& o = sc.obstacles[i];
+    std::string wkt;
+    if (!o.vertices.empty()) {
+      wkt = "POLYGON((";
+      for (size_t k = 0; k <= o.vertices.size(); ++k) {
+        const Vec2 v = o.vertices[k % o.vertices.size()];
+        wkt += (k ? ", " : "") + std::to_string(v.x) + " " + std::to_string(v.y);
+      }
+      wkt += "))";
+    }
+    result.world.push_back(
+        {"obstacle", static_cast<int>(i), o.center.x, o.center.y, o.radius, wkt});
+  }
+  for (size_t i = 0; i < sc.threats.size(); ++i) {
+    const ThreatSpec& t = sc.threats[i];
+    result.world.push_back(
+        {"threat_orbit", static_cast<int>(i), t.center.x, t.center.y, t.radius, ""});
+  }
+  if (sc.target_changes.empty()) {
+    result.world.push_back(
+        {"target", 0, sc.target.center.x, sc.target.center.y, sc.target.radius, ""});
+  } else {
+    result.world.push_back(
+        {"target_old", 0, sc.target.center.x, sc.target.center.y, sc.target.radius, ""});
+    const TargetSpec& last = sc.target_changes.back().target;
+    result.world.push_back({"target", 0, last.center.x, last.center.y, last.radius, ""});
+  }
+  for (uint32_t i = 0; i < n; ++i) {
+    result.world.push_back(
+        {"start", static_cast<int>(i), sc.vehicles[i].x, sc.vehicles[i].y, 0, ""});
+  }
+  result.world.push_back({"server", static_cast<int>(n), sc.server.x, sc.server.y, 0, ""});
+  for (uint32_t i = 0; i < n; ++i) {
+    result.vehicles_alive += ctl.Alive(i) ? 1 : 0;
+    result.vehicles_arrived += ctl.Alive(i) && ctl.Arrived(i) ? 1 : 0;
+  }
+  result.sim_time_s = end.Seconds();
+  result.events = sim.EventCount();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - st.wall0).count();
+  return std::move(result);
+}
+
+}  // namespace swarmnet

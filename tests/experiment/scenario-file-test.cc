@@ -1,0 +1,218 @@
+// Scenario files (experiment/src/scenario): the built-in TOML files agree
+// with PaperScenario key by key, every key round-trips through ToToml, and
+// every kind of bad input is a ScenarioError naming file, line and key.
+#include "swarmnet/experiment/scenario/scenario-file.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace swarmnet::scenario {
+namespace {
+
+std::string ErrorOf(const std::string& toml, const std::vector<std::string>& sets = {}) {
+  try {
+    ParseScenario(toml, "t.toml", sets);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// A valid small scenario to break one key at a time.
+const char* kBase = R"(name = "small"
+[world.area]
+min = [0, 0]
+max = [40, 40]
+[vehicles]
+starts = [[2, 2], [5, 2]]
+[target]
+center = [30, 30]
+radius = 2
+[[world.obstacles]]
+center = [20, 20]
+radius = 3
+[[flows]]
+id = 1
+src = 0
+dst = 1
+)";
+
+TEST(ScenarioFile, BuiltinFilesMatchPaperScenario) {
+  for (int n = 2; n <= 5; ++n) {
+    const std::string path =
+        std::string(SWARMNET_SCENARIOS_DIR) + "/fig" + std::to_string(n) + ".toml";
+    std::ifstream in(path);
+    ASSERT_TRUE(in) << path;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const SwarmScenario parsed = ParseScenario(ss.str(), path);
+    SwarmScenario paper = PaperScenario(n);
+    const auto a = EffectiveParams(parsed);
+    const auto b = EffectiveParams(paper);
+    ASSERT_EQ(a.size(), b.size()) << path;
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i], b[i]) << path << " differs from PaperScenario(" << n << ")";
+    }
+    // The figures differ from each other where the paper says they do.
+    const auto builtin = FindBuiltin("fig" + std::to_string(n));
+    ASSERT_TRUE(builtin);
+    EXPECT_EQ(EffectiveParams(*builtin), b);
+  }
+  EXPECT_NE(EffectiveParams(PaperScenario(2)), EffectiveParams(PaperScenario(3)));
+}
+
+TEST(ScenarioFile, EveryFieldRoundTripsThroughToml) {
+  SwarmScenario s = PaperScenario(5);
+  s.name = "round \"trip\"";
+  s.obstacles.push_back({{35, 35}, 0, {{34, 34}, {36, 34}, {35, 36.5}}});
+  s.threats[0].phase = std::numbers::pi / 3;  // not short in decimal
+  s.exchange = ExchangeMode::kInband;
+  s.dsr.request_period = MilliSeconds(123);
+  s.dsr.discovery_hop_limit = 7;
+  s.rts_cts = true;
+  s.seed = 12345678901234ULL;
+  const SwarmScenario back = ParseScenario(ToToml(s), "dump.toml");
+  EXPECT_EQ(EffectiveParams(back), EffectiveParams(s));
+  EXPECT_EQ(back.dsr.request_period, MilliSeconds(123));
+  EXPECT_EQ(back.threats[0].phase, std::numbers::pi / 3);  // exact: shortest round-trip digits
+  EXPECT_EQ(back.obstacles.back().vertices.size(), 3u);
+}
+
+TEST(ScenarioFile, EffectiveParamsListsEveryDocumentedKey) {
+  const auto params = EffectiveParams(PaperScenario(5));
+  std::set<std::string> names;
+  for (const auto& [k, v] : params) names.insert(k);
+  for (const auto& k : DocumentedKeys()) {
+    std::string key = k.key;
+    if (const size_t n = key.find(".N."); n != std::string::npos) key.replace(n, 3, ".0.");
+    EXPECT_TRUE(names.count(key)) << key;
+  }
+  EXPECT_EQ(names.size(), params.size()) << "duplicate parameter names";
+}
+
+TEST(ScenarioFile, BaseStartsFromABuiltin) {
+  const SwarmScenario s = ParseScenario("base = \"fig3\"\n[run]\nduration = 7\n", "b.toml");
+  SwarmScenario want = PaperScenario(3);
+  want.duration = 7;
+  want.name = "b.toml";
+  EXPECT_EQ(EffectiveParams(s), EffectiveParams(want));
+}
+
+TEST(ScenarioFile, SetOverridesScalarsListItemsAndWholeLists) {
+  const SwarmScenario s =
+      ParseScenario(kBase, "t.toml",
+                    {"controller.algorithm=2", "radio.data_rate_mbps=2", "radio.standard=80211b",
+                     "exchange.mode=inband", "flows.0.rate_bps=1e5", "world.obstacles.0.radius = 4",
+                     "run.snapshot=0.5", "controller.weights={goal = 2, threat = 5}",
+                     "world.threats=[{center = [10, 30], radius = 2}]"});
+  EXPECT_EQ(s.algorithm, 2);
+  EXPECT_EQ(s.data_rate_mbps, 2);
+  EXPECT_EQ(s.exchange, ExchangeMode::kInband);
+  EXPECT_EQ(s.flows[0].rate_bps, 1e5);
+  EXPECT_EQ(s.obstacles[0].radius, 4);
+  EXPECT_EQ(s.step.slot, MilliSeconds(500));  // the control slot follows the snapshot
+  EXPECT_EQ(s.weights.goal, 2);
+  EXPECT_EQ(s.weights.threat, 5);
+  EXPECT_EQ(s.weights.obstacle, 1);  // untouched
+  ASSERT_EQ(s.threats.size(), 1u);
+  EXPECT_EQ(s.threats[0].center.y, 30);
+  EXPECT_EQ(AlgorithmName(s), "alg2-inband");
+}
+
+TEST(ScenarioFile, UnknownKeyNamesFileLineKeyAndAllowed) {
+  const std::string e = ErrorOf(std::string(kBase) + "[radio]\ndata_rate = 2\n");
+  EXPECT_NE(e.find("t.toml:18: radio.data_rate: unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("data_rate_mbps"), std::string::npos) << e;
+  const std::string top = ErrorOf(std::string("colour = 1\n") + kBase);
+  EXPECT_NE(top.find("t.toml:1: colour: unknown key"), std::string::npos) << top;
+  const std::string item = ErrorOf(std::string(kBase) + "rate = 3\n");  // inside [[flows]]
+  EXPECT_NE(item.find("t.toml:17: flows.0.rate: unknown key; allowed here: id, src"),
+            std::string::npos)
+      << item;
+}
+
+TEST(ScenarioFile, WrongTypeNamesWhatIsAllowed) {
+  const std::string e = ErrorOf(std::string(kBase) + "[run]\nduration = \"long\"\n");
+  EXPECT_NE(e.find("t.toml:18: run.duration: got a string; allowed: a number > 0"),
+            std::string::npos)
+      << e;
+  const std::string p = ErrorOf(std::string(kBase) + "[world]\nserver = [1]\n");
+  EXPECT_NE(p.find("t.toml:18: world.server: got an array; allowed: [x, y]"), std::string::npos)
+      << p;
+  const std::string i = ErrorOf(std::string(kBase) + "[controller]\nalgorithm = 1.5\n");
+  EXPECT_NE(i.find("controller.algorithm: got a float; allowed: an integer in 1..2"),
+            std::string::npos)
+      << i;
+}
+
+TEST(ScenarioFile, OutOfRangeNamesTheRange) {
+  const std::string e = ErrorOf(std::string(kBase) + "[dsr]\nmax_salvage_count = 16\n");
+  EXPECT_NE(e.find("t.toml:18: dsr.max_salvage_count: 16 is out of range; allowed: an integer "
+                   "in 0..15"),
+            std::string::npos)
+      << e;
+  const std::string r = ErrorOf(std::string(kBase) + "[radio]\nstandard = \"80211n\"\n");
+  EXPECT_NE(r.find("radio.standard: \"80211n\" is not allowed; one of \"80211b|80211a|80211g\""),
+            std::string::npos)
+      << r;
+  const std::string n = ErrorOf(std::string(kBase) + "[run]\nsnapshot = -1\n");
+  EXPECT_NE(n.find("t.toml:18: run.snapshot: -1 is out of range"), std::string::npos) << n;
+}
+
+TEST(ScenarioFile, ImpossibleGeometryPointsAtTheKey) {
+  // Vehicle 1 inside obstacle 0 (centre (20, 20), radius 3): line 6 sets starts.
+  std::string inside = kBase;
+  inside.replace(inside.find("[5, 2]"), 6, "[21, 20]");
+  const std::string e = ErrorOf(inside);
+  EXPECT_NE(e.find("t.toml:6: vehicles[1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("inside world.obstacles[0]"), std::string::npos) << e;
+  // Target outside the area: line 8 sets target.center.
+  std::string outside = kBase;
+  outside.replace(outside.find("[30, 30]"), 8, "[50, 30]");
+  const std::string t = ErrorOf(outside);
+  EXPECT_NE(t.find("t.toml:8: target.center"), std::string::npos) << t;
+  EXPECT_NE(t.find("outside the area"), std::string::npos) << t;
+}
+
+TEST(ScenarioFile, BadSetIsAnErrorNamingSet) {
+  EXPECT_NE(ErrorOf(kBase, {"radio.colour=2"})
+                .find("--set: radio.colour: unknown key; allowed "
+                      "under radio: standard"),
+            std::string::npos)
+      << ErrorOf(kBase, {"radio.colour=2"});
+  EXPECT_NE(ErrorOf(kBase, {"run.duration=abc"})
+                .find("--set: run.duration: got a string; allowed: a number > 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kBase, {"flows.3.rate_bps=1"})
+                .find("--set: flows.3.rate_bps: index 3 is out "
+                      "of range; the scenario has 1"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kBase, {"controller.algorithm"}).find("expected KEY=VALUE"), std::string::npos);
+  // Validation after --set: no line, "--set" is not a file.
+  EXPECT_NE(ErrorOf(kBase, {"target.center=[45, 1]"}).find("target.center"), std::string::npos);
+}
+
+TEST(ScenarioFile, SyntaxErrorsAndBadBase) {
+  EXPECT_NE(ErrorOf("name = \n").find("t.toml:1:"), std::string::npos);
+  EXPECT_NE(ErrorOf("base = \"fig9\"\n")
+                .find("t.toml:1: base: \"fig9\" is not a built-in; "
+                      "allowed: fig2, fig3, fig4, fig5"),
+            std::string::npos);
+  try {
+    LoadScenario("/no/such/file.toml");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/no/such/file.toml: no such scenario file"),
+              std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace swarmnet::scenario

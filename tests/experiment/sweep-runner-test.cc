@@ -1,0 +1,336 @@
+#include "swarmnet/experiment/sweep/sweep-runner.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "swarmnet/experiment/results/results-db.h"
+#include "swarmnet/experiment/sweep/sweep-progress.h"
+#include "swarmnet/experiment/sweep/sweep-spec.h"
+#include "temp-path.h"
+
+namespace swarmnet::sweep {
+namespace {
+
+using results::ResultsDb;
+using results::RunRecord;
+using results::RunSpec;
+using results::testing::TempPath;
+
+std::vector<RunSpec> Specs() {
+  return Expand(ParseSweep(R"(
+base = "fake"
+replications = 3
+[parameters]
+speed = [1, 2, 3]
+mode = ["a", "b"]
+)",
+                           "fake.toml"));
+}
+
+// What a run computes, from its spec alone, so the test can check every
+// stored value against an independent recomputation.
+RunRecord FakeRun(const RunSpec& spec) {
+  RunRecord r;
+  r.scenario = spec.scenario;
+  r.algorithm = "fresh";
+  r.params = spec.params;
+  r.events = spec.run * 100 + static_cast<uint64_t>(std::stoi(spec.params[0].second));
+  r.flows.push_back({1, 0, 1, r.events, r.events / 2, r.events * 10, 0.5});
+  return r;
+}
+
+int64_t Count(ResultsDb& db, const std::string& sql) {
+  results::SqliteStatement q(db.Connection(), sql);
+  EXPECT_TRUE(q.Step());
+  return q.Int64(0);
+}
+
+TEST(SweepRunner, RecordsEverySpecOnceWithItsValues) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  const auto specs = Specs();
+  SweepRunner runner(db, {.sweep = "s", .jobs = 2, .swarmnet_version = "v1"});
+  const SweepSummary sum = runner.Run(specs, FakeRun);
+  EXPECT_EQ(sum.total, 18u);
+  EXPECT_EQ(sum.ran, 18u);
+  EXPECT_EQ(sum.failed, 0u);
+  EXPECT_EQ(sum.skipped, 0u);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs"), 18);
+  EXPECT_EQ(Count(db, "SELECT count(DISTINCT run_key) FROM runs"), 18);
+  for (const RunSpec& spec : specs) {
+    const auto id = db.FindRun("s", spec.key());
+    ASSERT_TRUE(id.has_value()) << spec.key();
+    const RunRecord got = db.ReadRun(*id);
+    const RunRecord want = FakeRun(spec);
+    EXPECT_EQ(got.status, "ok");
+    EXPECT_EQ(got.events, want.events);
+    EXPECT_EQ(got.seed, spec.seed);
+    EXPECT_EQ(got.run, spec.run);
+    EXPECT_EQ(got.params, spec.params);
+    EXPECT_EQ(got.swarmnet_version, "v1");
+    ASSERT_EQ(got.flows.size(), 1u);
+    EXPECT_EQ(got.flows[0].rx_bytes, want.flows[0].rx_bytes);
+    EXPECT_GT(got.wall_time_s, 0);  // measured by the runner
+    EXPECT_FALSE(got.started_at.empty());
+  }
+  // Everything is done: a second pass runs nothing.
+  const SweepSummary again = runner.Run(
+      specs, [](const RunSpec&) -> RunRecord { throw std::logic_error("must not run"); });
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(again.skipped, 18u);
+}
+
+TEST(SweepRunner, ThrowingRunIsRecordedFailedWithItsMessage) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  const auto specs = Specs();
+  SweepRunner runner(db, {.sweep = "s", .jobs = 2});
+  const SweepSummary sum = runner.Run(specs, [](const RunSpec& spec) {
+    if (spec.params[1].second == "b" && spec.run == 2)
+      throw std::runtime_error("no route for " + spec.params[0].second);
+    return FakeRun(spec);
+  });
+  EXPECT_EQ(sum.ran, 18u);
+  EXPECT_EQ(sum.failed, 3u);
+  results::SqliteStatement q(db.Connection(),
+                             "SELECT error FROM runs WHERE status = 'failed' ORDER BY error");
+  std::vector<std::string> errors;
+  while (q.Step()) errors.push_back(q.Text(0));
+  EXPECT_EQ(errors,
+            (std::vector<std::string>{"no route for 1", "no route for 2", "no route for 3"}));
+}
+
+TEST(SweepRunner, CrashingWorkerIsRecordedFailedWithTheSignal) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  const auto specs = Specs();
+  SweepRunner runner(db, {.sweep = "s", .jobs = 2});
+  const SweepSummary sum = runner.Run(specs, [](const RunSpec& spec) {
+    if (spec.params[0].second == "2" && spec.params[1].second == "a") std::abort();
+    if (spec.params[0].second == "3" && spec.params[1].second == "b" && spec.run == 1) _exit(3);
+    return FakeRun(spec);
+  });
+  EXPECT_EQ(sum.ran, 18u);
+  EXPECT_EQ(sum.failed, 4u);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs"), 18);
+  const std::string abort_msg = "worker died: signal " + std::to_string(SIGABRT);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE status = 'failed' AND error LIKE '" +
+                          abort_msg + "%'"),
+            3);
+  EXPECT_EQ(Count(db,
+                  "SELECT count(*) FROM runs WHERE status = 'failed' AND error = 'worker exited "
+                  "with status 3 without a record'"),
+            1);
+  // A failed run keeps its identity, so the scenario and params are queryable.
+  EXPECT_EQ(Count(db,
+                  "SELECT count(*) FROM runs JOIN params USING (run_id) WHERE status = 'failed' "
+                  "AND name = 'speed' AND value = '2'"),
+            3);
+}
+
+TEST(SweepRunner, LargeRecordsDoNotDeadlockThePipes) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  std::vector<RunSpec> specs;
+  for (uint64_t run = 1; run <= 4; ++run) specs.push_back({"big", 1, run, {}});
+  SweepRunner runner(db, {.sweep = "s", .jobs = 3});
+  // ~4 MB of JSON per record, far over a 64 KiB pipe buffer.
+  runner.Run(specs, [](const RunSpec& spec) {
+    RunRecord r;
+    for (int node = 0; node < 50; ++node)
+      for (int s = 0; s < 1000; ++s)
+        r.trajectories.push_back(
+            {node, s, s * 0.1, node * 1.0 + static_cast<double>(spec.run), s * 0.5, true});
+    return r;
+  });
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM trajectories"), 4 * 50 * 1000);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE status = 'ok'"), 4);
+  EXPECT_EQ(
+      Count(db, "SELECT count(*) FROM trajectories WHERE node = 7 AND snapshot = 9 AND x = 11"),
+      1);  // run 4: x = 7 + 4
+}
+
+TEST(SweepRunner, ResumeRunsOnlyWhatIsMissing) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  const auto specs = Specs();
+  // Pre-populate: every other spec completed, spec 1 failed.
+  std::map<std::string, int64_t> pre;
+  for (size_t i = 0; i < specs.size(); i += 2) {
+    RunRecord r = FakeRun(specs[i]);
+    r.algorithm = "pre";
+    pre[specs[i].key()] = db.WriteRun(r, "s", specs[i].key());
+  }
+  RunRecord failed = results::FailedRecord(specs[1], "old failure");
+  const int64_t failed_id = db.WriteRun(failed, "s", specs[1].key());
+  // Another sweep's runs with the same keys do not count as done.
+  db.WriteRun(FakeRun(specs[3]), "other", specs[3].key());
+
+  SweepRunner runner(db, {.sweep = "s", .jobs = 2});
+  EXPECT_EQ(runner.Pending(specs).size(), 18u - 9u - 1u);
+  const SweepSummary sum = runner.Run(specs, FakeRun);
+  EXPECT_EQ(sum.skipped, 10u);
+  EXPECT_EQ(sum.ran, 8u);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE sweep = 's'"), 18);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE sweep = 's' AND algorithm = 'fresh'"), 8);
+  for (const auto& [key, id] : pre) EXPECT_EQ(db.FindRun("s", key), id);
+  // The failed run was not retried ...
+  EXPECT_EQ(db.FindRun("s", specs[1].key()), failed_id);
+  // ... until asked to.
+  SweepRunner retry(db, {.sweep = "s", .jobs = 2, .retry_failed = true});
+  const SweepSummary r2 = retry.Run(specs, FakeRun);
+  EXPECT_EQ(r2.ran, 1u);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE sweep = 's'"), 18);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE sweep = 's' AND status = 'failed'"), 0);
+}
+
+TEST(SweepRunner, DuplicateSpecsRunOnce) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  auto specs = Specs();
+  specs.push_back(specs[0]);
+  SweepRunner runner(db, {.sweep = "s", .jobs = 1});
+  const SweepSummary sum = runner.RunInProcess(specs, FakeRun);
+  EXPECT_EQ(sum.total, 18u);
+  EXPECT_EQ(sum.ran, 18u);
+}
+
+TEST(SweepRunner, InProcessCatchesExceptionsToo) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  SweepRunner runner(db, {.sweep = "s"});
+  const SweepSummary sum = runner.RunInProcess(
+      {{"x", 1, 1, {}}}, [](const RunSpec&) -> RunRecord { throw std::runtime_error("nope"); });
+  EXPECT_EQ(sum.failed, 1u);
+  EXPECT_EQ(db.ReadRun(db.RunIds("s").at(0)).error, "nope");
+}
+
+// The parent is killed with SIGKILL mid-sweep: the database holds only whole
+// runs (each run's flow row is there), no run twice, and running the sweep
+// again completes it.
+TEST(SweepRunner, KillNineOfTheParentThenResume) {
+  TempPath path(".db");
+  { ResultsDb create(path.str(), "test"); }
+  const auto specs = Specs();
+  auto slow = [](const RunSpec& spec) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+    return FakeRun(spec);
+  };
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    try {
+      ResultsDb db(path.str(), "test");
+      SweepRunner(db, {.sweep = "s", .jobs = 2}).Run(specs, slow);
+    } catch (...) {
+    }
+    _exit(0);
+  }
+  int64_t seen = 0;
+  {
+    ResultsDb watcher(path.str(), "test");
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while ((seen = Count(watcher, "SELECT count(*) FROM runs")) < 4 &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
+  ASSERT_GE(seen, 4);
+
+  ResultsDb db(path.str(), "test");
+  results::SqliteStatement check(db.Connection(), "PRAGMA integrity_check");
+  ASSERT_TRUE(check.Step());
+  EXPECT_EQ(check.Text(0), "ok");
+  const int64_t partial = Count(db, "SELECT count(*) FROM runs");
+  EXPECT_LT(partial, 18);
+  EXPECT_EQ(Count(db,
+                  "SELECT count(*) FROM runs r WHERE (SELECT count(*) FROM flows f WHERE "
+                  "f.run_id = r.run_id) != 1"),
+            0);
+  const SweepSummary sum = SweepRunner(db, {.sweep = "s", .jobs = 2}).Run(specs, FakeRun);
+  EXPECT_EQ(sum.skipped, static_cast<size_t>(partial));
+  EXPECT_EQ(sum.ran, 18u - static_cast<size_t>(partial));
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs"), 18);
+  EXPECT_EQ(Count(db, "SELECT count(DISTINCT run_key) FROM runs"), 18);
+}
+
+TEST(SweepRunner, ProgressReportsEveryRunAndEta) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  std::vector<SweepProgress> reports;
+  SweepRunner runner(db, {.sweep = "s", .jobs = 2, .progress = [&](const SweepProgress& p) {
+                            reports.push_back(p);
+                          }});
+  runner.Run(Specs(), [](const RunSpec& spec) {
+    RunRecord r = FakeRun(spec);
+    r.wall_time_s = 2.0;  // reported by the run, used for the ETA
+    return r;
+  });
+  ASSERT_EQ(reports.size(), 19u);  // the start, then one per run
+  EXPECT_EQ(reports[0].done, 0u);
+  EXPECT_EQ(reports[0].total, 18u);
+  EXPECT_EQ(reports.back().done, 18u);
+  // After 4 runs of 2 s each: 14 left on 2 workers = 14 s.
+  EXPECT_DOUBLE_EQ(reports[4].mean_wall_s, 2.0);
+  EXPECT_DOUBLE_EQ(reports[4].eta_s, 14.0);
+  EXPECT_DOUBLE_EQ(reports.back().eta_s, 0.0);
+}
+
+TEST(SweepProgressFormat, DurationsLinesAndBar) {
+  EXPECT_EQ(FormatDuration(12.4), "12s");
+  EXPECT_EQ(FormatDuration(245), "4m05s");
+  EXPECT_EQ(FormatDuration(3 * 3600 + 2 * 60 + 9), "3h02m");
+  ProgressTracker tracker(4, 2, 1);
+  const RunSpec spec{"s", 1, 1, {}};
+  RunRecord r = results::FailedRecord(spec, "boom");
+  r.wall_time_s = 10;
+  const SweepProgress p = tracker.Finished(spec, r);
+  EXPECT_DOUBLE_EQ(p.eta_s, 30.0);
+  const std::string line = FormatProgressLine(p);
+  EXPECT_NE(line.find("[1/4] failed"), std::string::npos) << line;
+  EXPECT_NE(line.find("boom"), std::string::npos) << line;
+  EXPECT_NE(line.find("ETA 30s"), std::string::npos) << line;
+  const std::string bar = FormatProgressBar(p, 60);
+  EXPECT_LE(bar.size(), 60u);
+  EXPECT_NE(bar.find("1/4"), std::string::npos) << bar;
+  EXPECT_EQ(FormatProgressLine(ProgressTracker(4, 2, 1).Start()),
+            "[0/4] starting; 2 already in the database");
+
+  std::FILE* out = std::tmpfile();
+  ASSERT_NE(out, nullptr);
+  {
+    ProgressPrinter printer(out);  // a file is not a terminal: lines
+    printer(tracker.Start());
+    printer(p);
+  }
+  std::rewind(out);
+  char buf[512];
+  int lines = 0;
+  while (std::fgets(buf, sizeof buf, out) != nullptr) ++lines;
+  std::fclose(out);
+  EXPECT_EQ(lines, 2);
+}
+
+TEST(WorkerDeath, Descriptions) {
+  EXPECT_EQ(DescribeWorkerDeath(3 << 8), "worker exited with status 3 without a record");
+  EXPECT_EQ(DescribeWorkerDeath(SIGSEGV).rfind("worker died: signal 11", 0), 0u);
+}
+
+}  // namespace
+}  // namespace swarmnet::sweep

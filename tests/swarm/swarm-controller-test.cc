@@ -1,0 +1,253 @@
+// The closed loop (swarm-controller.h, swarm-simulation.h): Algorithms 1 and 2 on
+// the simulation clock, over the real radio stack.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "swarmnet/core/geometry/obstacle.h"
+#include "swarmnet/experiment/swarm-simulation.h"
+#include "swarmnet/swarm/swarm-controller.h"
+
+namespace swarmnet {
+namespace {
+
+// One vehicle, no obstacles, threats or traffic.
+SwarmScenario Lone(Vec2 start, Vec2 target) {
+  SwarmScenario s;
+  s.vehicles = {start};
+  s.target = {target, 0.5};
+  s.server = start;
+  s.duration = 100;
+  return s;
+}
+
+TEST(SwarmController, LoneVehicleReachesTargetInFreeSpace) {
+  const Vec2 start{2, 2}, target{30, 30};
+  SwarmResult r = RunSwarmScenario(Lone(start, target));
+  ASSERT_EQ(r.vehicle_events.size(), 1u);
+  EXPECT_EQ(r.vehicle_events[0].kind, "reached_target");
+  // At most v_max per 1 s slot, and nothing in the way: close to the
+  // straight-line time (distance - disc radius) / v_max, plus the slow
+  // final approach of the quadratic goal term.
+  const double straight = (Distance(start, target) - 0.5) / 1.0;
+  EXPECT_GE(r.vehicle_events[0].t_s, std::floor(straight));
+  EXPECT_LE(r.vehicle_events[0].t_s, straight + 6);
+  EXPECT_EQ(r.vehicles_arrived, 1u);
+  EXPECT_LT(r.sim_time_s, 100);  // the loop ended when the mission was over
+}
+
+TEST(SwarmController, VehicleNeverEntersAnObstacleAndGetsAround) {
+  SwarmScenario s = Lone({2, 20}, {38, 20});
+  s.obstacles = {{{20, 20.3}, 4, {}}};  // squarely in the way
+  s.escape.enabled = true;
+  s.duration = 200;
+  SwarmResult r = RunSwarmScenario(s);
+  const Obstacle o = Obstacle::Circle({20, 20.3}, 4);
+  ASSERT_GT(r.trajectories.size(), 10u);
+  for (size_t i = 0; i < r.trajectories.size(); ++i) {
+    const Vec2 p{r.trajectories[i].x, r.trajectories[i].y};
+    EXPECT_FALSE(o.Contains(p)) << "slot " << i;
+    if (i > 0) {
+      // Between slots the vehicle drives straight to its waypoint.
+      const Vec2 q{r.trajectories[i - 1].x, r.trajectories[i - 1].y};
+      EXPECT_FALSE(o.Intersects(Segment{q, p})) << "slot " << i;
+    }
+  }
+  EXPECT_EQ(r.vehicles_arrived, 1u);
+}
+
+TEST(SwarmController, ThreatWithinKillRadiusDestroysTheVehicle) {
+  SwarmScenario s = Lone({2, 20}, {38, 20});
+  s.weights.threat = 0;  // the vehicle ignores threats: it drives through one
+  s.threats = {{{20, 20}, 0.01, 0, 0, 0, 0, 0}};
+  SwarmSimulation sim(s);
+  bool radio_off_at_kill = false;
+  sim.Controller().destroyed.Connect([&](uint32_t) {
+    radio_off_at_kill = true;  // Destroy switches the PHY off before firing
+  });
+  SwarmResult r = sim.Run();
+  ASSERT_FALSE(r.vehicle_events.empty());
+  EXPECT_EQ(r.vehicle_events[0].kind, "destroyed");
+  EXPECT_TRUE(radio_off_at_kill);
+  EXPECT_EQ(r.vehicles_alive, 0u);
+  // Killed at the first slot where it is within R_e of (20, 20), frozen after.
+  const double t_kill = r.vehicle_events[0].t_s;
+  std::vector<Vec2> after;
+  for (const auto& p : r.trajectories) {
+    if (p.t_s < t_kill) {
+      EXPECT_GE(std::hypot(p.x - 20, p.y - 20), s.kill_radius - 1e-9);
+    } else {
+      after.push_back({p.x, p.y});
+    }
+  }
+  ASSERT_FALSE(after.empty());
+  EXPECT_LT(std::hypot(after[0].x - 20, after[0].y - 20), s.kill_radius);
+  for (const Vec2& q : after) EXPECT_EQ(q, after[0]);
+}
+
+TEST(SwarmController, NeighbourSpacingSettlesNearD0) {
+  SwarmScenario s;
+  s.vehicles = {{18.75, 20}, {21.25, 20}};  // 2.5 m apart: they sense each other (R_d = 3)
+  s.terms.neighbour.d1 = 6;
+  s.target = {{20, 20}, 10};
+  s.weights.goal = 0;  // only the spacing term acts
+  s.server = {20, 20};
+  s.stop_when_done = false;
+  s.duration = 60;
+  SwarmResult r = RunSwarmScenario(s);
+  std::map<uint32_t, std::map<uint32_t, Vec2>> at;  // snapshot -> node -> p
+  for (const auto& p : r.trajectories) at[p.snapshot][p.node] = {p.x, p.y};
+  const auto& last = at.rbegin()->second;
+  EXPECT_NEAR(Distance(last.at(0), last.at(1)), s.terms.neighbour.d0, 0.05);
+}
+
+// Vehicles on a line 150 m apart: at 1 Mbit/s (DSSS) each decodes only its
+// neighbours (log-distance n = 3, 16 dBm: -96 dBm at 150 m, -105 dBm at
+// 300 m, below the -101 dBm sensitivity).
+SwarmScenario Chain(size_t n) {
+  SwarmScenario s;
+  s.area = Rect{{0, 0}, {150.0 * static_cast<double>(n), 20}};
+  for (size_t i = 0; i < n; ++i) s.vehicles.push_back({10 + 150.0 * static_cast<double>(i), 10});
+  s.server = s.vehicles[0];
+  s.target = {{s.area.max.x - 1, 19}, 0.5};
+  s.step.max_speed = 0.001;  // they stay (nearly) where they are
+  s.algorithm = 2;
+  s.stop_when_done = false;
+  s.duration = 10;
+  return s;
+}
+
+TEST(SwarmController, IdealExchangeSpreadsOneHopPerSlot) {
+  const size_t n = 5;
+  SwarmSimulation sim(Chain(n));
+  std::map<uint32_t, uint32_t> learnt_v0_at;  // vehicle -> slot it first knew vehicle 0
+  SwarmController& c = sim.Controller();
+  c.knowledge_learned.Connect([&](uint32_t v, const KnowledgeItem& it) {
+    if (it.kind == KnowledgeKind::kVehicle && it.subject == 0 && !learnt_v0_at.count(v)) {
+      learnt_v0_at[v] = c.Slot();
+    }
+  });
+  sim.Run();
+  ASSERT_EQ(learnt_v0_at.size(), n - 1);
+  for (uint32_t k = 1; k < n; ++k) EXPECT_EQ(learnt_v0_at[k], k - 1) << "vehicle " << k;
+}
+
+TEST(SwarmController, TargetUpdateReachesEveryVehicle) {
+  SwarmScenario s = Chain(4);
+  s.target_changes = {{2, {{5, 15}, 1}, {0}}};  // the server tells vehicle 0 at t = 2 s
+  s.duration = 10;
+  SwarmSimulation sim(s);
+  std::map<uint32_t, double> learnt;
+  sim.Controller().target_updated.Connect(
+      [&](uint32_t v, uint32_t) { learnt.emplace(v, sim.Sim().Now().Seconds()); });
+  sim.Run();
+  ASSERT_EQ(learnt.size(), 4u);
+  EXPECT_DOUBLE_EQ(learnt[0], 2.0);
+  // The update reaches vehicle 0 just before slot 2's exchange, which
+  // already carries it one hop: vehicle k knows it in slot 2 + k - 1.
+  for (uint32_t k = 1; k < 4; ++k) EXPECT_DOUBLE_EQ(learnt[k], 1.0 + k) << k;
+  for (uint32_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(sim.Controller().Knowledge(k).target_version(), 2u);
+  }
+}
+
+TEST(SwarmController, InbandKnowledgeArrivesOnlyInReceivedPackets) {
+  // Two pairs: (0, 1) in range of each other, (2) far from both (out of
+  // radio range, 300 m): vehicle 2 must learn nothing from anyone.
+  SwarmScenario s;
+  s.area = Rect{{0, 0}, {400, 20}};
+  s.vehicles = {{10, 10}, {30, 10}, {330, 10}};
+  s.server = {10, 10};
+  s.target = {{399, 19}, 0.5};
+  s.step.max_speed = 0.001;
+  s.algorithm = 2;
+  s.exchange = ExchangeMode::kInband;
+  s.stop_when_done = false;
+  s.duration = 5;
+  SwarmSimulation sim(s);
+  std::map<uint32_t, std::vector<uint32_t>> learnt;  // vehicle -> subjects learnt
+  sim.Controller().knowledge_learned.Connect([&](uint32_t v, const KnowledgeItem& it) {
+    if (it.kind == KnowledgeKind::kVehicle) learnt[v].push_back(it.subject);
+  });
+  sim.Run();
+  const auto& c = sim.Controller().Exchange().GetCounters();
+  EXPECT_GE(c.messages_sent, 3u * 4);  // every vehicle, every slot
+  EXPECT_GT(c.messages_received, 0u);
+  EXPECT_LE(c.messages_received, 2 * c.messages_sent);
+  EXPECT_FALSE(learnt[0].empty());
+  EXPECT_FALSE(learnt[1].empty());
+  EXPECT_TRUE(learnt[2].empty());
+  for (uint32_t subject : learnt[0]) EXPECT_EQ(subject, 1u);
+  for (uint32_t subject : learnt[1]) EXPECT_EQ(subject, 0u);
+}
+
+// The paper's four scenarios, whole runs: no vehicle ever inside an obstacle
+// or crossing one between waypoints, always inside the area, and a vehicle
+// is alive exactly until its destroyed event.
+TEST(SwarmController, PaperScenariosKeepVehiclesOutOfObstaclesAndInTheArea) {
+  for (int figure = 2; figure <= 5; ++figure) {
+    const SwarmScenario s = PaperScenario(figure);
+    const SwarmResult r = RunSwarmScenario(s);
+    std::vector<Obstacle> obstacles;
+    for (const ObstacleSpec& o : s.obstacles)
+      obstacles.push_back(Obstacle::Circle(o.center, o.radius));
+    std::map<uint32_t, Vec2> last;
+    for (const auto& p : r.trajectories) {
+      const Vec2 q{p.x, p.y};
+      EXPECT_TRUE(q.x >= s.area.min.x && q.x <= s.area.max.x && q.y >= s.area.min.y &&
+                  q.y <= s.area.max.y)
+          << "figure " << figure << " vehicle " << p.node << " t " << p.t_s;
+      for (const Obstacle& o : obstacles) {
+        EXPECT_FALSE(o.Contains(q))
+            << "figure " << figure << " vehicle " << p.node << " t " << p.t_s;
+        if (last.count(p.node)) {
+          EXPECT_FALSE(o.Intersects(Segment{last[p.node], q}))
+              << "figure " << figure << " vehicle " << p.node << " t " << p.t_s;
+        }
+      }
+      last[p.node] = q;
+    }
+    std::map<uint32_t, double> killed;
+    for (const auto& e : r.vehicle_events) {
+      if (e.kind == "destroyed") killed[e.node] = e.t_s;
+    }
+    for (const auto& p : r.trajectories) {
+      if (killed.count(p.node) && p.t_s == killed[p.node]) continue;  // the slot of the kill
+      const bool should_be_alive = !killed.count(p.node) || p.t_s < killed[p.node];
+      EXPECT_EQ(p.alive, should_be_alive) << "figure " << figure << " vehicle " << p.node;
+    }
+  }
+}
+
+TEST(SwarmScenario, ImpossibleGeometryIsRejected) {
+  SwarmScenario s = Lone({2, 2}, {30, 30});
+  s.obstacles = {{{2, 2}, 1, {}}};
+  EXPECT_THROW(s.Validate(), std::invalid_argument);
+  s = Lone({2, 2}, {50, 30});
+  EXPECT_THROW(s.Validate(), std::invalid_argument);
+  s = Lone({2, 2}, {30, 30});
+  s.flows = {{1, 0, 3, 512, 1e5, 0, -1}};
+  EXPECT_THROW(s.Validate(), std::invalid_argument);
+  EXPECT_NO_THROW(PaperScenario(2).Validate());
+  EXPECT_THROW(PaperScenario(6), std::invalid_argument);
+}
+
+TEST(SwarmScenario, SameSeedAndRunGiveTheSameRun) {
+  SwarmScenario s = PaperScenario(4);
+  s.duration = 15;
+  const SwarmResult a = RunSwarmScenario(s), b = RunSwarmScenario(s);
+  ASSERT_EQ(a.trajectories.size(), b.trajectories.size());
+  for (size_t i = 0; i < a.trajectories.size(); ++i) {
+    EXPECT_EQ(a.trajectories[i].x, b.trajectories[i].x);
+    EXPECT_EQ(a.trajectories[i].y, b.trajectories[i].y);
+  }
+  EXPECT_EQ(a.events, b.events);
+  s.run = 2;
+  const SwarmResult c = RunSwarmScenario(s);
+  EXPECT_NE(a.events, c.events);
+}
+
+}  // namespace
+}  // namespace swarmnet
