@@ -1,8 +1,8 @@
 // `swarmnet link`: what the simulator's channel would make of one link, term
-// by term. Everything is computed by the library (the same PropagationLossChain,
-// FresnelObstructionLoss, noise and error-rate models the PHY uses); this file
-// only parses options, assembles the chain and prints. docs/swarmnet-link.md
-// documents the output.
+// by term. ComputeLinkReport (experiment/link-report.h) computes everything
+// with the same propagation chain, obstruction, noise and error-rate models
+// the PHY uses; this file only parses options and prints.
+// docs/swarmnet-link.md documents the output.
 #include "link-command.h"
 
 #include <CLI/CLI.hpp>
@@ -18,21 +18,13 @@
 #include <utility>
 #include <vector>
 
-#include "swarmnet/core/geometry/obstacle-set.h"
 #include "swarmnet/core/geometry/obstacle.h"
 #include "swarmnet/core/geometry/vec2.h"
-#include "swarmnet/wifi/phy/error-rate.h"
+#include "swarmnet/experiment/link-report.h"
 #include "swarmnet/wifi/phy/frame-duration.h"
-#include "swarmnet/wifi/phy/noise.h"
 #include "swarmnet/wifi/phy/wifi-mode.h"
 #include "swarmnet/wifi/phy/wifi-phy.h"
-#include "swarmnet/wifi/propagation/fresnel-obstruction.h"
-#include "swarmnet/wifi/propagation/friis-loss.h"
 #include "swarmnet/wifi/propagation/knife-edge.h"
-#include "swarmnet/wifi/propagation/log-distance-loss.h"
-#include "swarmnet/wifi/propagation/obstruction-loss-model.h"
-#include "swarmnet/wifi/propagation/propagation-loss.h"
-#include "swarmnet/wifi/propagation/two-ray-ground-loss.h"
 
 namespace swarmnet::cli {
 namespace {
@@ -113,43 +105,6 @@ Vec2 ToPoint(const std::string& text) {
   return {(*v)[0], (*v)[1]};
 }
 
-WifiStandard ToStandard(const std::string& s) {
-  if (s == "80211a") return WifiStandard::k80211a;
-  if (s == "80211g") return WifiStandard::k80211g;
-  return WifiStandard::k80211b;
-}
-
-struct RateResult {
-  const WifiMode* mode;
-  double noise_dbm;  // over this mode's noise bandwidth
-  double snr_db;
-  double success_rate;
-};
-
-struct LinkBudget {
-  Vec2 from, to;
-  double distance_m = 0;
-  WifiStandard standard = WifiStandard::k80211b;
-  std::optional<uint32_t> channel;  // nullopt when --frequency was given
-  double frequency_hz = 0;
-  double wavelength_m = 0;
-  double tx_power_dbm = 0;
-  std::vector<std::pair<std::string, double>> terms;  // chain order: distance law, obstruction
-  double path_loss_db = 0;
-  double obstruction_loss_db = 0;
-  double total_loss_db = 0;
-  std::vector<Obstacle> obstacles;  // as given; EdgeReport::obstacle_id indexes this
-  std::vector<EdgeReport> edges;
-  double rx_power_dbm = 0;
-  double noise_bandwidth_hz = 0;  // of the standard's lowest mandatory rate
-  double noise_figure_db = 0;
-  double noise_dbm = 0;
-  double snr_db = 0;
-  uint32_t packet_bytes = 0;
-  Preamble preamble = Preamble::kLong;
-  std::vector<RateResult> rates;
-};
-
 std::string FormatPoint(Vec2 p) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "(%g, %g)", p.x, p.y);
@@ -162,7 +117,7 @@ class LinkCommand final : public Command {
   int Run() override;
 
  private:
-  LinkBudget Compute() const;
+  LinkReport Compute() const;
 
   std::string from_, to_;
   std::vector<std::string> obstacles_;
@@ -205,7 +160,7 @@ void LinkCommand::Configure(CLI::App& app) {
       ->check(TupleCheck(3, "CX,CY,R", true));
   app.add_option("--standard", standard_, "802.11 PHY whose rates are evaluated")
       ->capture_default_str()
-      ->check(CLI::IsMember({"80211b", "80211a", "80211g"}));
+      ->check(CLI::IsMember(EnumChoices<WifiStandard>()));
   auto* channel = app.add_option("--channel", channel_,
                                  "channel number; its centre frequency is the carrier "
                                  "(default 1, or 36 for 80211a)")
@@ -224,7 +179,7 @@ void LinkCommand::Configure(CLI::App& app) {
       ->check(NumberCheck(0.0, false));
   app.add_option("--loss", loss_, "distance law, the first term of the chain")
       ->capture_default_str()
-      ->check(CLI::IsMember({"friis", "log-distance", "two-ray"}));
+      ->check(CLI::IsMember(EnumChoices<PathLossLaw>()));
   app.add_option("--reference-loss", reference_loss_db_,
                  "log-distance loss at 1 m (dB); the default is the simulator's default channel")
       ->type_name("DB")
@@ -240,10 +195,10 @@ void LinkCommand::Configure(CLI::App& app) {
       ->check(NumberCheck(0.0, true));
   app.add_option("--knife-edge", knife_edge_, "J(v): exact (ITU-R P.526 eq. 31) or approx (eq. 32)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"exact", "approx"}));
+      ->check(CLI::IsMember(EnumChoices<KnifeEdgeMethod>()));
   app.add_option("--multi-edge", multi_edge_, "how several obstacles combine")
       ->capture_default_str()
-      ->check(CLI::IsMember({"deygout", "epstein-peterson", "single"}));
+      ->check(CLI::IsMember(EnumChoices<MultiEdgeMethod>()));
   app.add_option("--db-per-meter", db_per_meter_,
                  "extra loss per metre of line of sight inside obstacles (dB/m)")
       ->type_name("DB")
@@ -255,116 +210,68 @@ void LinkCommand::Configure(CLI::App& app) {
       ->check(IntegerCheck(1, kMaxPsduBytes));
   app.add_option("--preamble", preamble_, "DSSS PLCP preamble (OFDM has one format)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"long", "short"}));
+      ->check(CLI::IsMember(EnumChoices<Preamble>()));
   app.add_flag("--json", json_, "print JSON instead of a table");
 }
 
-LinkBudget LinkCommand::Compute() const {
-  LinkBudget b;
-  b.from = ToPoint(from_);
-  b.to = ToPoint(to_);
-  b.distance_m = Distance(b.from, b.to);
-  if (!(b.distance_m > 0)) {
+LinkReport LinkCommand::Compute() const {
+  LinkQuery q;
+  q.from = ToPoint(from_);
+  q.to = ToPoint(to_);
+  if (!(Distance(q.from, q.to) > 0)) {
     throw UsageError("--from and --to are the same point (" + from_ +
                      "); a link needs a distance > 0");
   }
-  b.standard = ToStandard(standard_);
-  if (frequency_hz_ > 0) {
-    b.frequency_hz = frequency_hz_;
-  } else {
-    const bool five = b.standard == WifiStandard::k80211a;
-    const uint32_t ch = channel_ != 0 ? channel_ : (five ? 36 : 1);
-    const auto mhz = ChannelCenterFrequencyMhz(b.standard, ch);
-    if (!mhz) {
-      throw UsageError("--channel " + std::to_string(ch) + " is not a channel of " +
-                       std::string(StandardName(b.standard)) +
-                       (five ? " (allowed: 36..64, 100..144, 149..165 in steps of 4)"
-                             : (b.standard == WifiStandard::k80211b ? " (allowed: 1..14)"
-                                                                    : " (allowed: 1..13)")));
-    }
-    b.channel = ch;
-    b.frequency_hz = *mhz * 1e6;
-  }
-  b.wavelength_m = WavelengthM(b.frequency_hz);
-  b.tx_power_dbm = tx_power_dbm_;
-
-  // Order matters for lifetimes: the chain's obstruction term refers to
-  // `fresnel`, which refers to `world`.
-  ObstacleSet world;
+  q.standard = *ParseEnum<WifiStandard>(standard_);  // checked by IsMember
+  q.channel = channel_;
+  q.frequency_hz = frequency_hz_;
+  q.tx_power_dbm = tx_power_dbm_;
+  q.noise_figure_db = noise_figure_db_;
+  q.antenna_height_m = antenna_height_m_;
   for (const std::string& o : obstacles_) {
     const auto v = ParseNumbers(o, 3);  // validated by TupleCheck
-    world.Add(Obstacle::Circle({(*v)[0], (*v)[1]}, (*v)[2]));
+    q.obstacles.push_back(Obstacle::Circle({(*v)[0], (*v)[1]}, (*v)[2]));
   }
-  const ObstructionConfig config{
-      .knife_edge = knife_edge_ == "approx" ? KnifeEdgeMethod::kApprox : KnifeEdgeMethod::kExact,
-      .multi_edge = multi_edge_ == "epstein-peterson" ? MultiEdgeMethod::kEpsteinPeterson
-                    : multi_edge_ == "single"         ? MultiEdgeMethod::kSingleWorst
-                                                      : MultiEdgeMethod::kDeygout,
-      .db_per_meter_inside = db_per_meter_};
-  const FresnelObstructionLoss fresnel(world, config);
+  q.chain.law = *ParseEnum<PathLossLaw>(loss_);
+  q.chain.log_distance_exponent = exponent_;
+  q.chain.log_distance_reference_loss_db = reference_loss_db_;
+  q.chain.obstruction = {.knife_edge = *ParseEnum<KnifeEdgeMethod>(knife_edge_),
+                         .multi_edge = *ParseEnum<MultiEdgeMethod>(multi_edge_),
+                         .db_per_meter_inside = db_per_meter_};
+  q.packet_bytes = packet_bytes_;
+  q.preamble = *ParseEnum<Preamble>(preamble_);
   // Vehicles never enter obstacles (paper, Sec. II), so an end inside one is
   // most likely a typo; the diffraction numbers for it mean little.
-  for (int id = 0; id < world.size(); ++id) {
-    for (const auto& [name, p] : {std::pair{"--from", b.from}, std::pair{"--to", b.to}}) {
-      if (world[id].Contains(p)) {
-        std::fprintf(stderr, "swarmnet link: warning: %s %s lies inside obstacle %d\n", name,
+  for (size_t id = 0; id < q.obstacles.size(); ++id) {
+    for (const auto& [name, p] : {std::pair{"--from", q.from}, std::pair{"--to", q.to}}) {
+      if (q.obstacles[id].Contains(p)) {
+        std::fprintf(stderr, "swarmnet link: warning: %s %s lies inside obstacle %zu\n", name,
                      FormatPoint(p).c_str(), id);
       }
     }
   }
-
-  PropagationLossChain chain;
-  if (loss_ == "friis") {
-    chain.Emplace<FriisLoss>();
-  } else if (loss_ == "two-ray") {
-    chain.Emplace<TwoRayGroundLoss>();
-  } else {
-    LogDistanceOptions o;
-    o.exponent = exponent_;
-    o.reference_loss_db = reference_loss_db_;
-    chain.Emplace<LogDistanceLoss>(o);
+  try {
+    return ComputeLinkReport(q);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    // The library names the channel; the user typed --channel.
+    throw UsageError(what.rfind("channel ", 0) == 0 ? "--" + what : what);
   }
-  chain.Emplace<ObstructionLossModel>(fresnel);
-
-  const LinkEnds link{
-      .tx = b.from, .rx = b.to, .tx_height_m = antenna_height_m_, .rx_height_m = antenna_height_m_};
-  std::vector<double> per_term;
-  b.total_loss_db = chain.LossDb(link, b.frequency_hz, &per_term);
-  for (size_t i = 0; i < chain.Size(); ++i) b.terms.emplace_back(chain.Term(i).Name(), per_term[i]);
-  b.path_loss_db = per_term[0];
-  b.obstruction_loss_db = per_term[1];
-  fresnel.LossDb(b.from, b.to, b.wavelength_m, &b.edges);
-  b.obstacles.assign(world.obstacles().begin(), world.obstacles().end());
-
-  b.rx_power_dbm = b.tx_power_dbm - b.total_loss_db;
-  b.noise_figure_db = noise_figure_db_;
-  b.noise_bandwidth_hz = NoiseBandwidthHz(LowestMandatoryMode(b.standard));
-  b.noise_dbm = NoiseFloorDbm(b.noise_bandwidth_hz, b.noise_figure_db);
-  b.snr_db = b.rx_power_dbm - b.noise_dbm;
-  b.packet_bytes = packet_bytes_;
-  b.preamble = preamble_ == "short" ? Preamble::kShort : Preamble::kLong;
-  for (const WifiMode& mode : ModesFor(b.standard)) {
-    const double noise = NoiseFloorDbm(NoiseBandwidthHz(mode), b.noise_figure_db);
-    const double snr = b.rx_power_dbm - noise;
-    const double success =
-        FrameSuccessRate(mode, EffectivePreamble(mode, b.preamble), DbToRatio(snr), b.packet_bytes);
-    b.rates.push_back({&mode, noise, snr, success});
-  }
-  return b;
 }
 
-void PrintTable(const LinkBudget& b) {
-  std::printf("Link %s -> %s\n", FormatPoint(b.from).c_str(), FormatPoint(b.to).c_str());
+void PrintTable(const LinkReport& b) {
+  std::printf("Link %s -> %s\n", FormatPoint(b.query.from).c_str(),
+              FormatPoint(b.query.to).c_str());
   std::printf("  %-24s %10.3f m\n", "distance", b.distance_m);
   if (b.channel) {
     std::printf("  %-24s %10.3f MHz  (%s channel %u, wavelength %.4f m)\n", "carrier",
-                b.frequency_hz * 1e-6, std::string(StandardName(b.standard)).c_str(), *b.channel,
-                b.wavelength_m);
+                b.frequency_hz * 1e-6, std::string(StandardName(b.query.standard)).c_str(),
+                *b.channel, b.wavelength_m);
   } else {
     std::printf("  %-24s %10.3f MHz  (wavelength %.4f m)\n", "carrier", b.frequency_hz * 1e-6,
                 b.wavelength_m);
   }
-  std::printf("  %-24s %10.2f dBm\n", "tx power", b.tx_power_dbm);
+  std::printf("  %-24s %10.2f dBm\n", "tx power", b.query.tx_power_dbm);
 
   std::printf("\nPropagation chain\n");
   for (const auto& [name, db] : b.terms) std::printf("  %-24s %10.2f dB\n", name.c_str(), db);
@@ -377,7 +284,7 @@ void PrintTable(const LinkBudget& b) {
     std::printf("  %3s  %-18s %7s %8s %8s %7s %7s %9s\n", "id", "centre, R (m)", "d1 (m)", "h (m)",
                 "r1 (m)", "v", "J (dB)", "inside(m)");
     for (const EdgeReport& e : b.edges) {
-      const Obstacle& o = b.obstacles[static_cast<size_t>(e.obstacle_id)];
+      const Obstacle& o = b.query.obstacles[static_cast<size_t>(e.obstacle_id)];
       char where[64];
       std::snprintf(where, sizeof where, "%s, %g", FormatPoint(o.center()).c_str(), o.radius());
       std::printf("  %3d  %-18s %7.2f %8.3f %8.3f %7.3f %7.2f %9.2f\n", e.obstacle_id, where, e.d1,
@@ -387,29 +294,29 @@ void PrintTable(const LinkBudget& b) {
 
   std::printf("\n  %-24s %10.2f dBm\n", "received power", b.rx_power_dbm);
   std::printf("  %-24s %10.2f dBm  (%g MHz, noise figure %g dB)\n", "noise floor", b.noise_dbm,
-              b.noise_bandwidth_hz * 1e-6, b.noise_figure_db);
+              b.noise_bandwidth_hz * 1e-6, b.query.noise_figure_db);
   std::printf("  %-24s %10.2f dB\n", "SNR", b.snr_db);
 
-  std::printf("\nPacket success rate, %u-byte PSDU, %s preamble\n", b.packet_bytes,
-              b.preamble == Preamble::kShort ? "short" : "long");
+  std::printf("\nPacket success rate, %u-byte PSDU, %s preamble\n", b.query.packet_bytes,
+              std::string(EnumToString(b.query.preamble)).c_str());
   std::printf("  %6s  %-20s %9s %9s\n", "Mbit/s", "mode", "SNR (dB)", "success");
-  for (const RateResult& r : b.rates) {
+  for (const LinkReport::Rate& r : b.rates) {
     std::printf("  %6g  %-20s %9.2f %9.6f\n", r.mode->DataRateMbps(),
                 std::string(r.mode->name).c_str(), r.snr_db, r.success_rate);
   }
 }
 
-nlohmann::ordered_json ToJson(const LinkBudget& b) {
+nlohmann::ordered_json ToJson(const LinkReport& b) {
   using nlohmann::ordered_json;
   ordered_json j;
-  j["from"] = {b.from.x, b.from.y};
-  j["to"] = {b.to.x, b.to.y};
+  j["from"] = {b.query.from.x, b.query.from.y};
+  j["to"] = {b.query.to.x, b.query.to.y};
   j["distance_m"] = b.distance_m;
-  j["standard"] = StandardName(b.standard);
+  j["standard"] = StandardName(b.query.standard);
   j["channel"] = b.channel ? ordered_json(*b.channel) : ordered_json(nullptr);
   j["frequency_hz"] = b.frequency_hz;
   j["wavelength_m"] = b.wavelength_m;
-  j["tx_power_dbm"] = b.tx_power_dbm;
+  j["tx_power_dbm"] = b.query.tx_power_dbm;
   ordered_json terms = ordered_json::object();
   for (const auto& [name, db] : b.terms) terms[name] = db;
   j["terms"] = terms;
@@ -418,7 +325,7 @@ nlohmann::ordered_json ToJson(const LinkBudget& b) {
   j["total_loss_db"] = b.total_loss_db;
   ordered_json obstacles = ordered_json::array();
   for (const EdgeReport& e : b.edges) {
-    const Obstacle& o = b.obstacles[static_cast<size_t>(e.obstacle_id)];
+    const Obstacle& o = b.query.obstacles[static_cast<size_t>(e.obstacle_id)];
     obstacles.push_back({{"id", e.obstacle_id},
                          {"center", {o.center().x, o.center().y}},
                          {"radius", o.radius()},
@@ -433,13 +340,13 @@ nlohmann::ordered_json ToJson(const LinkBudget& b) {
   j["obstacles"] = obstacles;
   j["rx_power_dbm"] = b.rx_power_dbm;
   j["noise_bandwidth_hz"] = b.noise_bandwidth_hz;
-  j["noise_figure_db"] = b.noise_figure_db;
+  j["noise_figure_db"] = b.query.noise_figure_db;
   j["noise_dbm"] = b.noise_dbm;
   j["snr_db"] = b.snr_db;
-  j["packet_size_bytes"] = b.packet_bytes;
-  j["preamble"] = b.preamble == Preamble::kShort ? "short" : "long";
+  j["packet_size_bytes"] = b.query.packet_bytes;
+  j["preamble"] = std::string(EnumToString(b.query.preamble));
   ordered_json rates = ordered_json::array();
-  for (const RateResult& r : b.rates) {
+  for (const LinkReport::Rate& r : b.rates) {
     rates.push_back({{"mbps", r.mode->DataRateMbps()},
                      {"mode", r.mode->name},
                      {"noise_dbm", r.noise_dbm},
@@ -451,7 +358,7 @@ nlohmann::ordered_json ToJson(const LinkBudget& b) {
 }
 
 int LinkCommand::Run() {
-  const LinkBudget budget = Compute();
+  const LinkReport budget = Compute();
   if (json_) {
     std::printf("%s\n", ToJson(budget).dump(2).c_str());
   } else {

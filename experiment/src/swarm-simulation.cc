@@ -256,16 +256,9 @@ SwarmResult SwarmSimulation::Run(const SwarmProgress& progress) {
     AddMacStats(result, i, st.devices[i]->Mac().GetCounters());
     AddStats(result, i, "dsr", DsrHelper::Get(st.all[i]).GetCounters());
   }
-  const auto& cnt = ctl.GetCounters();
-  const auto& xcnt = ctl.Exchange().GetCounters();
-  result.node_stats.push_back(
-      {n, "control", "messages_sent", static_cast<double>(xcnt.messages_sent)});
-  result.node_stats.push_back(
-      {n, "control", "messages_received", static_cast<double>(xcnt.messages_received)});
-  result.node_stats.push_back(
-      {n, "control", "items_learned", static_cast<double>(cnt.items_learned)});
-  result.node_stats.push_back(
-      {n, "control", "escape_slots", static_cast<double>(cnt.escape_slots)});
+  // The controller's counters (whole swarm) sit on the server node's row.
+  AddStats(result, n, "control", ctl.GetCounters());
+  AddStats(result, n, "control", ctl.Exchange().GetCounters());
   for (size_t i = 0; i < sc.obstacles.size(); ++i) {
     const ObstacleSpec& o = sc.obstacles[i];
     std::string wkt;

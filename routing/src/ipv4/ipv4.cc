@@ -11,34 +11,6 @@
 
 namespace swarmnet {
 
-const char* ToString(Ipv4DropReason r) {
-  switch (r) {
-    case Ipv4DropReason::kTruncated:
-      return "truncated";
-    case Ipv4DropReason::kBadHeader:
-      return "bad-header";
-    case Ipv4DropReason::kBadChecksum:
-      return "bad-checksum";
-    case Ipv4DropReason::kTtlExpired:
-      return "ttl-expired";
-    case Ipv4DropReason::kNoRoute:
-      return "no-route";
-    case Ipv4DropReason::kNotForUs:
-      return "not-for-us";
-    case Ipv4DropReason::kUnknownProtocol:
-      return "unknown-protocol";
-    case Ipv4DropReason::kTooBig:
-      return "too-big";
-    case Ipv4DropReason::kDeviceRefused:
-      return "device-refused";
-    case Ipv4DropReason::kArpQueueFull:
-      return "arp-queue-full";
-    case Ipv4DropReason::kArpNoReply:
-      return "arp-no-reply";
-  }
-  return "?";
-}
-
 Ipv4::Ipv4(Node& node) : node_(node), log_(node.Sim().Log().Component("ipv4")) {
   node_.RegisterProtocolHandler(
       wire::ether_type::kIpv4,
@@ -144,9 +116,7 @@ bool Ipv4::Send(Packet payload, Ipv4Address dst, uint8_t protocol, uint8_t ttl) 
     case RouteOutcome::kQueued:
       return true;
     case RouteOutcome::kNoRoute:
-      ++counters_.drops[static_cast<size_t>(Ipv4DropReason::kNoRoute)];
-      drop(Packet(), Ipv4DropReason::kNoRoute);
-      SWARMNET_LOG(log_, kDebug) << "node " << node_.Id() << ": no route to " << dst;
+      Drop(Packet(), Ipv4DropReason::kNoRoute);
       return false;
     case RouteOutcome::kSendFailed:
       return false;

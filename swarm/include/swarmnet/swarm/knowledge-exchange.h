@@ -15,6 +15,7 @@
 
 #include "swarmnet/control/knowledge.h"
 #include "swarmnet/control/target.h"
+#include "swarmnet/core/counter-fields.h"
 #include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/random.h"
 #include "swarmnet/core/time.h"
@@ -57,6 +58,10 @@ class KnowledgeExchange {
     uint64_t messages_sent = 0;      // in-band broadcasts sent
     uint64_t messages_received = 0;  // in-band messages merged
     uint64_t ideal_links = 0;        // decodable links used by the ideal exchange
+    static constexpr std::array<CounterField<Counters>, 3> kFields{
+        {{"messages_sent", &Counters::messages_sent},
+         {"messages_received", &Counters::messages_received},
+         {"ideal_links", &Counters::ideal_links}}};
   };
 
   virtual ~KnowledgeExchange() = default;

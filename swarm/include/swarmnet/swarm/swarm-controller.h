@@ -30,6 +30,7 @@
 #include "swarmnet/control/knowledge.h"
 #include "swarmnet/control/potential-field.h"
 #include "swarmnet/control/world.h"
+#include "swarmnet/core/counter-fields.h"
 #include "swarmnet/core/random.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/core/traced-callback.h"
@@ -94,8 +95,13 @@ class SwarmController : public SimObject, private ExchangeHost {
   TracedCallback<uint32_t, uint32_t> target_updated;  // (vehicle, version) it learnt
 
   struct Counters {
-    uint64_t items_learned = 0;  // items stored from others (either exchange)
-    uint64_t steps_shortened = 0, escape_slots = 0;
+    uint64_t items_learned = 0;    // items stored from others (either exchange)
+    uint64_t steps_shortened = 0;  // gradient steps the obstacle guard shortened
+    uint64_t escape_slots = 0;     // slots spent in the annealing escape
+    static constexpr std::array<CounterField<Counters>, 3> kFields{
+        {{"items_learned", &Counters::items_learned},
+         {"steps_shortened", &Counters::steps_shortened},
+         {"escape_slots", &Counters::escape_slots}}};
   };
   const Counters& GetCounters() const { return counters_; }
 

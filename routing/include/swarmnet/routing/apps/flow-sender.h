@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "swarmnet/core/counter-fields.h"
 #include "swarmnet/core/ipv4-address.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/packet.h"
@@ -20,6 +21,11 @@ struct SourceCounters {
   uint64_t tx_packets = 0;     // datagrams UDP accepted
   uint64_t tx_bytes = 0;       // their payload bytes
   uint64_t send_failures = 0;  // datagrams UDP refused at once (no route, queue full, ...)
+  static constexpr std::array<CounterField<SourceCounters>, 3> kFields{{
+      {"tx_packets", &SourceCounters::tx_packets},
+      {"tx_bytes", &SourceCounters::tx_bytes},
+      {"send_failures", &SourceCounters::send_failures},
+  }};
 };
 
 class FlowSender {
@@ -53,5 +59,7 @@ class FlowSender {
   uint32_t next_seq_ = 0;
   SourceCounters counters_;
 };
+
+static_assert(CountersCovered<SourceCounters>(), "every counter must be in kFields");
 
 }  // namespace swarmnet

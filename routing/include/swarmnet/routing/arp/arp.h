@@ -11,6 +11,7 @@
 // are not modelled.
 #pragma once
 
+#include "swarmnet/core/counter-fields.h"
 #include "swarmnet/core/random.h"
 
 #include <cstdint>
@@ -78,6 +79,18 @@ class Arp : public NodeComponent {
     uint64_t drop_queue_full = 0;  // datagrams refused: pending queue full
     uint64_t drop_no_reply = 0;    // datagrams dropped when retries ran out
     uint64_t drop_dead = 0;        // datagrams refused for a dead entry
+    static constexpr std::array<CounterField<Counters>, 10> kFields{{
+        {"requests_tx", &Counters::requests_tx},
+        {"replies_tx", &Counters::replies_tx},
+        {"requests_rx", &Counters::requests_rx},
+        {"replies_rx", &Counters::replies_rx},
+        {"retries", &Counters::retries},
+        {"resolved", &Counters::resolved},
+        {"rx_malformed", &Counters::rx_malformed},
+        {"drop_queue_full", &Counters::drop_queue_full},
+        {"drop_no_reply", &Counters::drop_no_reply},
+        {"drop_dead", &Counters::drop_dead},
+    }};
   };
   const Counters& GetCounters() const { return counters_; }
 
@@ -97,5 +110,7 @@ class Arp : public NodeComponent {
   std::vector<ArpCache> caches_;  // by interface index, grown on demand
   Counters counters_;
 };
+
+static_assert(CountersCovered<Arp::Counters>(), "every counter must be in kFields");
 
 }  // namespace swarmnet

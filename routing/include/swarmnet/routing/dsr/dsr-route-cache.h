@@ -24,6 +24,7 @@
 #include <optional>
 #include <vector>
 
+#include "swarmnet/core/counter-fields.h"
 #include "swarmnet/core/ipv4-address.h"
 #include "swarmnet/core/time.h"
 #include "swarmnet/routing/dsr/dsr-config.h"
@@ -99,6 +100,17 @@ class DsrRouteCache {
     uint64_t removed = 0;    // deleted by RemoveLink
     uint64_t hits = 0;
     uint64_t misses = 0;
+    static constexpr std::array<CounterField<Counters>, 9> kFields{{
+        {"added", &Counters::added},
+        {"refreshed", &Counters::refreshed},
+        {"rejected", &Counters::rejected},
+        {"evicted", &Counters::evicted},
+        {"expired", &Counters::expired},
+        {"truncated", &Counters::truncated},
+        {"removed", &Counters::removed},
+        {"hits", &Counters::hits},
+        {"misses", &Counters::misses},
+    }};
   };
   const Counters& GetCounters() const { return counters_; }
 
@@ -126,5 +138,7 @@ class DsrRouteCache {
   uint64_t next_seq_ = 0;
   Counters counters_;
 };
+
+static_assert(CountersCovered<DsrRouteCache::Counters>(), "every counter must be in kFields");
 
 }  // namespace swarmnet

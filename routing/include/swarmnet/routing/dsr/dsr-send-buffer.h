@@ -18,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include "swarmnet/core/counter-fields.h"
 #include "swarmnet/core/ipv4-address.h"
 #include "swarmnet/core/packet.h"
 #include "swarmnet/core/time.h"
@@ -72,6 +73,13 @@ class DsrSendBuffer {
     uint64_t dropped_full = 0;
     uint64_t dropped_timeout = 0;
     uint64_t dropped_no_route = 0;
+    static constexpr std::array<CounterField<Counters>, 5> kFields{{
+        {"enqueued", &Counters::enqueued},
+        {"taken", &Counters::taken},
+        {"dropped_full", &Counters::dropped_full},
+        {"dropped_timeout", &Counters::dropped_timeout},
+        {"dropped_no_route", &Counters::dropped_no_route},
+    }};
   };
   const Counters& GetCounters() const { return counters_; }
 
@@ -86,5 +94,7 @@ class DsrSendBuffer {
   DropCallback on_drop_;
   Counters counters_;
 };
+
+static_assert(CountersCovered<DsrSendBuffer::Counters>(), "every counter must be in kFields");
 
 }  // namespace swarmnet

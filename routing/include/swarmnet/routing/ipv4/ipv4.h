@@ -22,6 +22,8 @@
 #include <utility>
 #include <vector>
 
+#include "swarmnet/core/counter-fields.h"
+#include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/inline-function.h"
 #include "swarmnet/core/ipv4-address.h"
 #include "swarmnet/core/log.h"
@@ -48,7 +50,24 @@ enum class Ipv4DropReason : uint8_t {
   kArpNoReply,       // ARP gave up on the next hop (retries exhausted)
 };
 inline constexpr size_t kIpv4DropReasonCount = 11;
-const char* ToString(Ipv4DropReason r);
+template <>
+struct EnumNames<Ipv4DropReason> {
+  static constexpr std::array<EnumName<Ipv4DropReason>, kIpv4DropReasonCount> kTable{{
+      {Ipv4DropReason::kTruncated, "truncated"},
+      {Ipv4DropReason::kBadHeader, "bad-header"},
+      {Ipv4DropReason::kBadChecksum, "bad-checksum"},
+      {Ipv4DropReason::kTtlExpired, "ttl-expired"},
+      {Ipv4DropReason::kNoRoute, "no-route"},
+      {Ipv4DropReason::kNotForUs, "not-for-us"},
+      {Ipv4DropReason::kUnknownProtocol, "unknown-protocol"},
+      {Ipv4DropReason::kTooBig, "too-big"},
+      {Ipv4DropReason::kDeviceRefused, "device-refused"},
+      {Ipv4DropReason::kArpQueueFull, "arp-queue-full"},
+      {Ipv4DropReason::kArpNoReply, "arp-no-reply"},
+  }};
+};
+// The table's names are literals, so the view is NUL-terminated.
+inline const char* ToString(Ipv4DropReason r) { return EnumToString(r).data(); }
 
 struct Ipv4Interface {
   NetDevice* device = nullptr;
@@ -144,8 +163,16 @@ class Ipv4 : public NodeComponent {
     uint64_t rx = 0;          // delivered locally
     uint64_t forwarded = 0;   // Forward calls that reached a device
     uint64_t loopback = 0;    // delivered to ourselves without a device
+    using DropReason = Ipv4DropReason;
     std::array<uint64_t, kIpv4DropReasonCount> drops{};
     uint64_t Drops(Ipv4DropReason r) const { return drops[static_cast<size_t>(r)]; }
+    static constexpr std::array<CounterField<Counters>, 5> kFields{{
+        {"tx", &Counters::tx},
+        {"originated", &Counters::originated},
+        {"rx", &Counters::rx},
+        {"forwarded", &Counters::forwarded},
+        {"loopback", &Counters::loopback},
+    }};
   };
   const Counters& GetCounters() const { return counters_; }
 
@@ -162,5 +189,7 @@ class Ipv4 : public NodeComponent {
   uint16_t next_id_ = 0;  // Identification, per node (RFC 6864 §4.1)
   Counters counters_;
 };
+
+static_assert(CountersCovered<Ipv4::Counters>(), "every counter must be in kFields");
 
 }  // namespace swarmnet

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "swarmnet/core/counter-fields.h"
 #include "swarmnet/core/ipv4-address.h"
 #include "swarmnet/core/net-device.h"
 #include "swarmnet/core/node.h"
@@ -49,6 +50,14 @@ class Udp : public NodeComponent {
     uint64_t rx_no_port = 0;       // no socket bound to the destination port
     uint64_t rx_bad_checksum = 0;  // pseudo-header checksum failed
     uint64_t rx_malformed = 0;     // truncated, Length < 8 or past the IP payload
+    static constexpr std::array<CounterField<Counters>, 6> kFields{{
+        {"tx", &Counters::tx},
+        {"tx_failed", &Counters::tx_failed},
+        {"rx", &Counters::rx},
+        {"rx_no_port", &Counters::rx_no_port},
+        {"rx_bad_checksum", &Counters::rx_bad_checksum},
+        {"rx_malformed", &Counters::rx_malformed},
+    }};
   };
   const Counters& GetCounters() const { return counters_; }
 
@@ -65,5 +74,7 @@ class Udp : public NodeComponent {
   uint16_t next_ephemeral_ = kEphemeralFirst;
   Counters counters_;
 };
+
+static_assert(CountersCovered<Udp::Counters>(), "every counter must be in kFields");
 
 }  // namespace swarmnet
