@@ -1,2 +1,2 @@
 # routing: IPv4, ARP, UDP, DSR, traffic applications and flow statistics.
-swarmnet_module(routing DEPS swarmnet::core swarmnet::wifi)
+swarmnet_module(routing DEPS swarmnet::core)

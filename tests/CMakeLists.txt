@@ -4,14 +4,15 @@ include(GoogleTest)
 add_library(swarmnet_test_support STATIC support/alloc-counter.cc support/bianchi-model.cc)
 target_include_directories(swarmnet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-# One GoogleTest program per module: tests/<module>/*-test.cc.
-function(swarmnet_module_tests module target)
+# One GoogleTest program per module: tests/<module>/*-test.cc, linked to the
+# libraries given after the module's name.
+function(swarmnet_module_tests module)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*-test.cc)
   if(NOT srcs)
     return()
   endif()
   add_executable(swarmnet-${module}-tests ${srcs})
-  target_link_libraries(swarmnet-${module}-tests PRIVATE ${target} swarmnet_test_support
+  target_link_libraries(swarmnet-${module}-tests PRIVATE ${ARGN} swarmnet_test_support
     GTest::gtest GTest::gtest_main)
   target_include_directories(swarmnet-${module}-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   swarmnet_warnings(swarmnet-${module}-tests)
@@ -20,11 +21,15 @@ function(swarmnet_module_tests module target)
 endfunction()
 
 swarmnet_module_tests(core swarmnet::core)
-foreach(module wifi routing mobility control)
+foreach(module wifi mobility control)
   if(TARGET swarmnet::${module})
     swarmnet_module_tests(${module} swarmnet::${module})
   endif()
 endforeach()
+# The routing library needs only core; its tests build their stacks on wifi devices.
+if(TARGET swarmnet::routing)
+  swarmnet_module_tests(routing swarmnet::routing swarmnet::wifi)
+endif()
 
 # Example scripts: exit codes of the command-line contract.
 if(SWARMNET_BUILD_EXAMPLES)

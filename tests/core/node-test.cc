@@ -14,9 +14,11 @@ class EchoDevice : public NetDevice {
   explicit EchoDevice(Mac48Address a) : addr_(a) {}
   Mac48Address Address() const override { return addr_; }
   uint16_t Mtu() const override { return 1500; }
-  bool IsLinkUp() const override { return true; }
+  bool IsLinkUp() const override { return up_; }
+  void SetLinkUp(bool up) override { up_ = up; }
   Channel* GetChannel() const override { return nullptr; }
   bool Send(Packet p, Mac48Address dest, uint16_t ethertype) override {
+    if (!up_) return false;
     const PacketType t = dest.IsBroadcast() ? PacketType::kBroadcast
                          : dest == addr_    ? PacketType::kHost
                                             : PacketType::kOtherHost;
@@ -26,6 +28,7 @@ class EchoDevice : public NetDevice {
 
  private:
   Mac48Address addr_;
+  bool up_ = true;
 };
 
 struct Counter : NodeComponent {

@@ -6,8 +6,6 @@
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/arp/arp.h"
 #include "swarmnet/routing/ipv4/direct-routing.h"
-#include "swarmnet/wifi/device/wifi-net-device.h"
-#include "swarmnet/wifi/wire/llc-snap.h"
 
 namespace swarmnet {
 
@@ -58,11 +56,10 @@ uint32_t Ipv4::AddInterface(NetDevice& dev, Ipv4Address address, Ipv4Mask mask) 
   }
   const auto index = static_cast<uint32_t>(interfaces_.size());
   interfaces_.push_back(Ipv4Interface{&dev, address, mask});
-  if (auto* wifi = dynamic_cast<WifiNetDevice*>(&dev)) {
-    wifi->Mac().tx_status.Connect([this, index](Mac48Address hop, const Packet& msdu, bool ok) {
-      OnTxStatus(index, hop, msdu, ok);
-    });
-  }
+  dev.tx_status.Connect(
+      [this, index](Mac48Address hop, const Packet& packet, uint16_t ethertype, bool ok) {
+        if (ethertype == wire::ether_type::kIpv4) OnTxStatus(index, hop, packet, ok);
+      });
   return index;
 }
 
@@ -300,12 +297,9 @@ Ipv4::ProtocolHandler* Ipv4::FindProtocol(uint8_t protocol) {
   return nullptr;
 }
 
-void Ipv4::OnTxStatus(uint32_t ifindex, Mac48Address next_hop, const Packet& msdu, bool delivered) {
-  // The MAC reports the MSDU: LLC/SNAP (RFC 1042) in front of our datagram.
-  auto llc = wire::LlcSnapView::Check(msdu.Bytes());
-  if (!llc || llc->ProtocolId() != wire::ether_type::kIpv4) return;
-  Packet datagram = msdu;
-  datagram.RemoveFront(wire::LlcSnapView::kLen);
+void Ipv4::OnTxStatus(uint32_t ifindex, Mac48Address next_hop, const Packet& datagram,
+                      bool delivered) {
+  // The device reports the datagram as we handed it to Send.
   routing_->NotifyTxStatus(ifindex, next_hop, datagram, delivered);
 }
 

@@ -15,6 +15,9 @@ WifiNetDevice::WifiNetDevice(std::unique_ptr<WifiPhy> phy, std::unique_ptr<DcfMa
   mac_->SetPromiscForwardUp([this](Packet p, Mac48Address from, Mac48Address to) {
     FromMac(std::move(p), from, to, true);
   });
+  mac_->tx_status.Connect([this](Mac48Address hop, const Packet& msdu, bool delivered) {
+    OnMacTxStatus(hop, msdu, delivered);
+  });
 }
 
 Channel* WifiNetDevice::GetChannel() const { return phy_->GetChannel(); }
@@ -23,6 +26,19 @@ bool WifiNetDevice::Send(Packet packet, Mac48Address dest, uint16_t ethertype) {
   if (!IsLinkUp() || packet.Size() > kMtu) return false;
   LlcSnapRepr{ethertype}.Emit(packet.Prepend(LlcSnapView::kLen));
   return mac_->Enqueue(std::move(packet), dest);
+}
+
+void WifiNetDevice::OnMacTxStatus(Mac48Address next_hop, const Packet& msdu, bool delivered) {
+  if (!tx_status.HasSinks()) return;
+  // The MSDU is the LLC/SNAP header Send put in front of the packet, then
+  // the packet: report the packet and the EtherType it was sent with.
+  auto view = LlcSnapView::Check(msdu.Bytes());
+  if (!view) return;
+  auto llc = LlcSnapRepr::Parse(*view);
+  if (!llc) return;
+  Packet packet = msdu;  // shares the buffer: no bytes are copied
+  packet.RemoveFront(LlcSnapView::kLen);
+  tx_status(next_hop, packet, llc->ethertype, delivered);
 }
 
 void WifiNetDevice::FromMac(Packet msdu, Mac48Address from, Mac48Address to, bool promiscuous) {

@@ -7,6 +7,7 @@
 #include "swarmnet/core/inline-function.h"
 #include "swarmnet/core/mac48-address.h"
 #include "swarmnet/core/packet.h"
+#include "swarmnet/core/traced-callback.h"
 
 namespace swarmnet {
 
@@ -28,10 +29,22 @@ class NetDevice {
   virtual Mac48Address Address() const = 0;
   virtual uint16_t Mtu() const = 0;
   virtual bool IsLinkUp() const = 0;
+  // Switches the link on or off, e.g. the radio of a destroyed vehicle. A
+  // device that is down neither sends (Send returns false) nor receives, and
+  // IsLinkUp() is false until it is switched on again.
+  virtual void SetLinkUp(bool up) = 0;
   virtual Channel* GetChannel() const = 0;
   // Queues `packet` (a network-layer datagram) for `dest`. Returns false if
   // the device dropped it at once (queue full, link down).
   virtual bool Send(Packet packet, Mac48Address dest, uint16_t ethertype) = 0;
+
+  // Link-layer transmit feedback: (next hop, the packet exactly as it was
+  // handed to Send -- no link-layer headers --, its EtherType, delivered).
+  // Fired once for each unicast packet Send accepted, when the link layer
+  // knows its fate: delivered = the next hop acknowledged it, false = given up
+  // after the retry limit. Not fired for broadcast or multicast packets, nor
+  // by devices that get no acknowledgements.
+  TracedCallback<Mac48Address, const Packet&, uint16_t, bool> tx_status;
 
   // Frames for this host, broadcast or multicast.
   void SetReceiveCallback(ReceiveCallback cb) { rx_ = std::move(cb); }

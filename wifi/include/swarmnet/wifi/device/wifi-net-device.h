@@ -1,5 +1,7 @@
 // The NetDevice a node's stack sees: LLC/SNAP encapsulation on top of the
-// DCF MAC and the PHY it owns.
+// DCF MAC and the PHY it owns. The MAC's per-MSDU feedback reaches the stack
+// as NetDevice::tx_status, with the LLC/SNAP header taken off again; the link
+// is up while the PHY is on.
 #pragma once
 
 #include <memory>
@@ -22,6 +24,8 @@ class WifiNetDevice : public NetDevice {
   Mac48Address Address() const override { return mac_->Address(); }
   uint16_t Mtu() const override { return kMtu; }
   bool IsLinkUp() const override { return phy_->State() != WifiPhyState::kOff; }
+  // Switches the PHY off (it drops every arriving frame, sends nothing) or on.
+  void SetLinkUp(bool up) override { phy_->SetOff(!up); }
   Channel* GetChannel() const override;
   bool Send(Packet packet, Mac48Address dest, uint16_t ethertype) override;
 
@@ -34,6 +38,7 @@ class WifiNetDevice : public NetDevice {
 
  private:
   void FromMac(Packet msdu, Mac48Address from, Mac48Address to, bool promiscuous);
+  void OnMacTxStatus(Mac48Address next_hop, const Packet& msdu, bool delivered);
 
   std::unique_ptr<WifiPhy> phy_;
   std::unique_ptr<DcfMac> mac_;
