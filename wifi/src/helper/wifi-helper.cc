@@ -7,49 +7,13 @@
 #include "swarmnet/wifi/mac/aarf-rate-manager.h"
 #include "swarmnet/wifi/mac/arf-rate-manager.h"
 #include "swarmnet/wifi/mac/constant-rate-manager.h"
-#include "swarmnet/wifi/propagation/friis-loss.h"
-#include "swarmnet/wifi/propagation/log-distance-loss.h"
-#include "swarmnet/wifi/propagation/log-normal-shadowing.h"
-#include "swarmnet/wifi/propagation/obstruction-loss-model.h"
-#include "swarmnet/wifi/propagation/two-ray-ground-loss.h"
 
 namespace swarmnet {
 
-namespace {
-// Owns the obstruction model for as long as the simulation lives.
-struct OwnedObstruction : SimObject {
-  OwnedObstruction(const ObstacleSet& set, ObstructionConfig c) : loss(set, c) {}
-  FresnelObstructionLoss loss;
-};
-}  // namespace
-
 WirelessChannel& WifiChannelHelper::Create(Simulation& sim) const {
-  auto chain = std::make_unique<PropagationLossChain>();
-  switch (law) {
-    case PathLossLaw::kLogDistance: {
-      LogDistanceOptions o;
-      o.exponent = log_distance_exponent;
-      o.reference_loss_db = log_distance_reference_loss_db;
-      chain->Emplace<LogDistanceLoss>(o);
-      break;
-    }
-    case PathLossLaw::kFriis:
-      chain->Emplace<FriisLoss>();
-      break;
-    case PathLossLaw::kTwoRayGround:
-      chain->Emplace<TwoRayGroundLoss>();
-      break;
-  }
-  if (shadowing_sigma_db > 0) {
-    LogNormalShadowingOptions o;
-    o.sigma_db = shadowing_sigma_db;
-    chain->Emplace<LogNormalShadowing>(sim.Config().seed, sim.Config().run, o);
-  }
-  if (obstacles != nullptr) {
-    auto& owned = sim.Make<OwnedObstruction>(*obstacles, obstruction);
-    chain->Emplace<ObstructionLossModel>(owned.loss);
-  }
-  return sim.Make<WirelessChannel>(sim, std::move(chain), ConstantSpeedPropagationDelay(), channel);
+  PropagationChain chain = BuildPropagationChain(*this, sim.Config().seed, sim.Config().run);
+  return sim.Make<WirelessChannel>(sim, std::move(chain.loss), ConstantSpeedPropagationDelay(),
+                                   channel);
 }
 
 WifiNetDevice& WifiHelper::Install(WirelessChannel& channel, Node& node) const {

@@ -17,23 +17,18 @@
 #include "swarmnet/core/node-container.h"
 #include "swarmnet/wifi/channel/wireless-channel.h"
 #include "swarmnet/wifi/device/wifi-net-device.h"
-#include "swarmnet/wifi/propagation/fresnel-obstruction.h"
+#include "swarmnet/wifi/propagation/propagation-chain.h"
 
 namespace swarmnet {
 
-enum class PathLossLaw { kLogDistance, kFriis, kTwoRayGround };
-
-struct WifiChannelHelper {
-  PathLossLaw law = PathLossLaw::kLogDistance;  // ns-3's default (n = 3, 46.6777 dB at 1 m)
-  double log_distance_exponent = 3.0;
-  double log_distance_reference_loss_db = 46.6777;  // at 1 m
-  double shadowing_sigma_db = 0;           // 0: no log-normal shadowing
-  const ObstacleSet* obstacles = nullptr;  // non-null: add Fresnel-zone obstruction loss
-  ObstructionConfig obstruction;
+// The propagation fields (law, log-distance parameters, shadowing, obstacles,
+// obstruction) are PropagationChainConfig's.
+struct WifiChannelHelper : PropagationChainConfig {
   WirelessChannelConfig channel;
 
-  // Builds the loss chain (law, then shadowing, then obstruction) and the
-  // channel, owned by `sim`. `obstacles` must outlive the simulation.
+  // Builds the loss chain (BuildPropagationChain: law, then shadowing, then
+  // obstruction) and the channel, owned by `sim`. `obstacles` must outlive
+  // the simulation.
   WirelessChannel& Create(Simulation& sim) const;
 };
 

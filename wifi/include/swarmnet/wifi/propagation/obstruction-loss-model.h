@@ -9,6 +9,8 @@
 // drop the channel's cached losses.
 #pragma once
 
+#include <memory>
+
 #include "swarmnet/wifi/propagation/fresnel-obstruction.h"
 #include "swarmnet/wifi/propagation/propagation-loss.h"
 
@@ -21,6 +23,12 @@ class ObstructionLossModel final : public PropagationLossModel {
       : obstruction_(&obstruction) {}
   // A temporary would dangle.
   explicit ObstructionLossModel(const FresnelObstructionLoss&&) = delete;
+  // Owns its FresnelObstructionLoss over `obstacles`, which must outlive
+  // this model.
+  ObstructionLossModel(const ObstacleSet& obstacles, ObstructionConfig config)
+      : owned_(std::make_unique<FresnelObstructionLoss>(obstacles, config)),
+        obstruction_(owned_.get()) {}
+  ObstructionLossModel(const ObstacleSet&&, ObstructionConfig) = delete;
 
   const FresnelObstructionLoss& obstruction() const { return *obstruction_; }
 
@@ -28,6 +36,7 @@ class ObstructionLossModel final : public PropagationLossModel {
   const char* Name() const override { return "fresnel-obstruction"; }
 
  private:
+  std::unique_ptr<const FresnelObstructionLoss> owned_;  // null when referring to another's
   const FresnelObstructionLoss* obstruction_;
 };
 
