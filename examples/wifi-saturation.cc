@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   CommandLine cmd("N saturated 802.11 DCF stations sending UDP to one sink");
   cmd.Add("stations", "number of saturated senders (N)", stations);
   cmd.Add("rts", "use RTS/CTS for every data frame", rts);
-  cmd.AddChoice("standard", "PHY standard", standard, {"80211b", "80211a"});
+  cmd.AddChoice("standard", "PHY standard", standard, EnumChoices<WifiStandard>());
   cmd.Add("rate", "data rate (Mbit/s)", rate);
   cmd.Add("packet-size", "IP datagram bytes", packet_size);
   cmd.Add("duration", "simulated seconds", duration);
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     return fail("--packet-size must be 28.." + std::to_string(WifiNetDevice::kMtu) + " bytes");
   if (!(duration > 0) || !(warmup >= 0) || warmup >= duration)
     return fail("need --duration > 0 and 0 <= --warmup < --duration");
-  const WifiStandard std_ = standard == "80211a" ? WifiStandard::k80211a : WifiStandard::k80211b;
+  const WifiStandard std_ = *ParseEnum<WifiStandard>(standard);  // AddChoice checked it
   if (FindMode(std_, rate) == nullptr)
     return fail("--rate " + std::to_string(rate) + " is not a rate of " + standard +
                 " (allowed: " + AllowedRatesText(std_) + ")");

@@ -225,7 +225,7 @@ TEST(Ieee80211HeaderTest, RoundTripsAllFieldsAndFlags) {
     EXPECT_EQ(view->Kind(), h.kind);
     auto back = Ieee80211Header::Parse(*view);
     ASSERT_TRUE(back);
-    EXPECT_EQ(*back, h) << ToString(h.kind);
+    EXPECT_EQ(*back, h) << EnumToString(h.kind);
   }
 }
 

@@ -26,15 +26,20 @@ WifiNetDevice& WifiHelper::Install(WirelessChannel& channel, Node& node) const {
                                 " (allowed: " + AllowedRatesText(standard) + ")");
   }
   std::unique_ptr<RateManager> rates;
-  if (rate_control == "constant") {
-    rates = std::make_unique<ConstantRateManager>(*mode);
-  } else if (rate_control == "arf") {
-    rates = std::make_unique<ArfRateManager>(standard);
-  } else if (rate_control == "aarf") {
-    rates = std::make_unique<AarfRateManager>(standard);
-  } else {
-    throw std::invalid_argument("WifiHelper: rate_control '" + rate_control +
-                                "' is not one of constant, arf, aarf");
+  switch (rate_control) {
+    case RateControl::kConstant:
+      rates = std::make_unique<ConstantRateManager>(*mode);
+      break;
+    case RateControl::kArf:
+      rates = std::make_unique<ArfRateManager>(standard);
+      break;
+    case RateControl::kAarf:
+      rates = std::make_unique<AarfRateManager>(standard);
+      break;
+  }
+  if (rates == nullptr) {
+    throw std::invalid_argument("WifiHelper: rate_control must be one of " +
+                                EnumChoiceList<RateControl>());
   }
   Simulation& sim = node.Sim();
   auto p = std::make_unique<WifiPhy>(sim, pc, node.Id());

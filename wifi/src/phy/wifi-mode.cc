@@ -70,13 +70,17 @@ constexpr bool SameControlClass(MC a, MC b) {
 }  // namespace
 
 std::string_view StandardName(WifiStandard standard) {
-  switch (standard) {
-    case S::k80211b:
-      return "802.11b";
-    case S::k80211a:
-      return "802.11a";
-    case S::k80211g:
-      return "802.11g";
+  using Names = EnumNames<WifiStandard>;
+  static const auto kIeee = [] {
+    std::array<std::string, Names::kTable.size()> out;
+    for (size_t i = 0; i < out.size(); ++i) {
+      const std::string_view n = Names::kTable[i].name;  // "80211b"
+      out[i] = std::string(n.substr(0, 3)) + "." + std::string(n.substr(3));
+    }
+    return out;
+  }();
+  for (size_t i = 0; i < kIeee.size(); ++i) {
+    if (Names::kTable[i].value == standard) return kIeee[i];
   }
   return "802.11?";
 }

@@ -10,42 +10,6 @@
 
 namespace swarmnet {
 
-const char* ToString(WifiPhyState s) {
-  switch (s) {
-    case WifiPhyState::kIdle:
-      return "IDLE";
-    case WifiPhyState::kCcaBusy:
-      return "CCA_BUSY";
-    case WifiPhyState::kRx:
-      return "RX";
-    case WifiPhyState::kTx:
-      return "TX";
-    case WifiPhyState::kOff:
-      return "OFF";
-  }
-  return "?";
-}
-
-const char* ToString(RxDropReason r) {
-  switch (r) {
-    case RxDropReason::kBelowSensitivity:
-      return "below-sensitivity";
-    case RxDropReason::kSinr:
-      return "sinr";
-    case RxDropReason::kBusyRx:
-      return "busy-rx";
-    case RxDropReason::kBusyTx:
-      return "busy-tx";
-    case RxDropReason::kCaptured:
-      return "captured";
-    case RxDropReason::kAbortedByTx:
-      return "aborted-by-tx";
-    case RxDropReason::kOff:
-      return "off";
-  }
-  return "?";
-}
-
 WifiPhyConfig WifiPhyConfig::Ns2WaveLan() {
   WifiPhyConfig c;
   c.standard = WifiStandard::k80211b;
@@ -189,7 +153,7 @@ void WifiPhy::Drop(const Ppdu& p, RxDropReason why) {
       break;
   }
   SWARMNET_LOG(log_, kDebug) << "node " << node_id_ << " drops frame from " << p.tx_node << ": "
-                             << ToString(why);
+                             << EnumToString(why);
   rx_drop(p.psdu, why);
 }
 

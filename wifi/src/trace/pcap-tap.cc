@@ -76,12 +76,17 @@ std::vector<WifiPcapTap*> EnablePcap(Simulation& sim, const std::vector<WifiNetD
 
 void PcapOptions::Bind(CommandLine& cmd) {
   cmd.Add("pcap", "write per-device pcap files into this directory", dir);
-  cmd.AddChoice("pcap-format", "pcap link type", format, {"radiotap", "80211"});
+  cmd.AddChoice("pcap-format", "pcap link type", format, EnumChoices<PcapFormat>());
 }
 
 void PcapOptions::Enable(Simulation& sim, const std::vector<WifiNetDevice*>& devices) const {
   if (dir.empty()) return;
-  EnablePcap(sim, devices, dir, format == "80211" ? PcapFormat::kIeee80211 : PcapFormat::kRadiotap);
+  const std::optional<PcapFormat> f = ParseEnum<PcapFormat>(format);
+  if (!f) {
+    throw std::invalid_argument("pcap format '" + format + "' is not " +
+                                EnumChoiceList<PcapFormat>());
+  }
+  EnablePcap(sim, devices, dir, *f);
 }
 
 }  // namespace swarmnet

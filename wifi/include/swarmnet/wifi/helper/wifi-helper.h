@@ -17,6 +17,7 @@
 #include "swarmnet/core/node-container.h"
 #include "swarmnet/wifi/channel/wireless-channel.h"
 #include "swarmnet/wifi/device/wifi-net-device.h"
+#include "swarmnet/wifi/mac/rate-manager.h"
 #include "swarmnet/wifi/propagation/propagation-chain.h"
 
 namespace swarmnet {
@@ -34,14 +35,14 @@ struct WifiChannelHelper : PropagationChainConfig {
 
 struct WifiHelper {
   WifiStandard standard = WifiStandard::k80211b;
-  double rate_mbps = 11;                  // data rate for constant rate control
-  std::string rate_control = "constant";  // constant | arf | aarf
-  WifiPhyConfig phy;                      // its `standard` is replaced by the one above
+  double rate_mbps = 11;                              // data rate for constant rate control
+  RateControl rate_control = RateControl::kConstant;  // kConstant uses rate_mbps
+  WifiPhyConfig phy;                                  // its `standard` is replaced by the one above
   DcfMacConfig mac;
   double antenna_height_m = 1.5;
 
   // Creates one device per node; throws std::invalid_argument naming a bad
-  // rate (with the allowed ones) or rate_control value.
+  // rate (with the allowed ones).
   std::vector<WifiNetDevice*> Install(WirelessChannel& channel, const NodeContainer& nodes) const;
   WifiNetDevice& Install(WirelessChannel& channel, Node& node) const;
 };

@@ -30,7 +30,7 @@ class AarfRateManager final : public ArfRateManager {
   explicit AarfRateManager(WifiStandard standard, AarfParams params = {});
   explicit AarfRateManager(std::span<const WifiMode> modes, AarfParams params = {});
 
-  const char* Name() const override { return "aarf"; }
+  const char* Name() const override { return EnumToString(RateControl::kAarf).data(); }
 
   // The destination's current success threshold (for traces and tests).
   uint32_t SuccessThreshold(Mac48Address dest);

@@ -37,7 +37,7 @@ class ArfRateManager : public RateManager {
   const WifiMode& DataMode(Mac48Address dest) override;
   void ReportDataOk(Mac48Address dest, double ack_snr_db) override;
   void ReportDataFailed(Mac48Address dest) override;
-  const char* Name() const override { return "arf"; }
+  const char* Name() const override { return EnumToString(RateControl::kArf).data(); }
 
   // The ladder, slowest first.
   std::span<const WifiMode* const> Ladder() const { return ladder_; }

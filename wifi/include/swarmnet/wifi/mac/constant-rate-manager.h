@@ -13,7 +13,7 @@ class ConstantRateManager final : public RateManager {
   explicit ConstantRateManager(const WifiMode& data_mode) : mode_(&data_mode) {}
 
   const WifiMode& DataMode(Mac48Address) override { return *mode_; }
-  const char* Name() const override { return "constant"; }
+  const char* Name() const override { return EnumToString(RateControl::kConstant).data(); }
 
  private:
   const WifiMode* mode_;

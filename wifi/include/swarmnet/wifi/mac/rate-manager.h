@@ -8,10 +8,26 @@
 // docs/models/wifi-rate-control.md.
 #pragma once
 
+#include <array>
+
+#include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/mac48-address.h"
 #include "swarmnet/wifi/phy/wifi-mode.h"
 
 namespace swarmnet {
+
+// The rate managers WifiHelper can install; their names are also what
+// RateManager::Name() returns.
+enum class RateControl { kConstant, kArf, kAarf };
+
+template <>
+struct EnumNames<RateControl> {
+  static constexpr std::array<EnumName<RateControl>, 3> kTable{{
+      {RateControl::kConstant, "constant"},
+      {RateControl::kArf, "arf"},
+      {RateControl::kAarf, "aarf"},
+  }};
+};
 
 class RateManager {
  public:

@@ -6,8 +6,10 @@
 // IEEE Std 802.11-2016 (Clause 15 DSSS, 16 HR/DSSS, 17 OFDM, 18 ERP).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
+#include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/time.h"
 #include "swarmnet/wifi/phy/wifi-mode.h"
 
@@ -17,6 +19,14 @@ namespace swarmnet {
 enum class Preamble {
   kLong,   // 144 us preamble + 48 us header, both at 1 Mbit/s (Clause 15/16)
   kShort,  // 72 us preamble at 1 Mbit/s + 24 us header at 2 Mbit/s (§16.2.2.3)
+};
+
+template <>
+struct EnumNames<Preamble> {
+  static constexpr std::array<EnumName<Preamble>, 2> kTable{{
+      {Preamble::kLong, "long"},
+      {Preamble::kShort, "short"},
+  }};
 };
 
 // An ACK or CTS MPDU: frame control, duration, RA, FCS (802.11-2016 §9.3.1).

@@ -11,15 +11,28 @@
 // or allocates.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
+#include "swarmnet/core/enum-names.h"
+
 namespace swarmnet {
 
 enum class WifiStandard { k80211b, k80211a, k80211g };
+
+// The names in scenario files and on command lines.
+template <>
+struct EnumNames<WifiStandard> {
+  static constexpr std::array<EnumName<WifiStandard>, 3> kTable{{
+      {WifiStandard::k80211b, "80211b"},
+      {WifiStandard::k80211a, "80211a"},
+      {WifiStandard::k80211g, "80211g"},
+  }};
+};
 
 // How the PPDU is built; decides preamble, header and symbol timing.
 enum class ModulationClass {
@@ -54,7 +67,8 @@ struct WifiMode {
   friend bool operator==(const WifiMode&, const WifiMode&) = default;
 };
 
-std::string_view StandardName(WifiStandard standard);  // "802.11b", ...
+// The IEEE spelling of the table's name, for messages: "80211b" -> "802.11b".
+std::string_view StandardName(WifiStandard standard);
 
 // All modes of a standard, slowest first within each modulation family
 // (802.11g lists the DSSS/HR-DSSS modes, then the ERP-OFDM ones).

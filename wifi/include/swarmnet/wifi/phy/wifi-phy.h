@@ -19,10 +19,12 @@
 //   total energy is at or above cca_ed_threshold_dbm (energy detection).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/event-id.h"
 #include "swarmnet/core/inline-function.h"
 #include "swarmnet/core/log.h"
@@ -62,7 +64,17 @@ struct WifiPhyConfig {
 };
 
 enum class WifiPhyState : uint8_t { kIdle, kCcaBusy, kRx, kTx, kOff };
-const char* ToString(WifiPhyState s);
+
+template <>
+struct EnumNames<WifiPhyState> {
+  static constexpr std::array<EnumName<WifiPhyState>, 5> kTable{{
+      {WifiPhyState::kIdle, "IDLE"},
+      {WifiPhyState::kCcaBusy, "CCA_BUSY"},
+      {WifiPhyState::kRx, "RX"},
+      {WifiPhyState::kTx, "TX"},
+      {WifiPhyState::kOff, "OFF"},
+  }};
+};
 
 enum class RxDropReason : uint8_t {
   kBelowSensitivity,  // too weak to detect the preamble
@@ -73,7 +85,19 @@ enum class RxDropReason : uint8_t {
   kAbortedByTx,       // the device started transmitting during reception
   kOff,               // radio off
 };
-const char* ToString(RxDropReason r);
+
+template <>
+struct EnumNames<RxDropReason> {
+  static constexpr std::array<EnumName<RxDropReason>, 7> kTable{{
+      {RxDropReason::kBelowSensitivity, "below-sensitivity"},
+      {RxDropReason::kSinr, "sinr"},
+      {RxDropReason::kBusyRx, "busy-rx"},
+      {RxDropReason::kBusyTx, "busy-tx"},
+      {RxDropReason::kCaptured, "captured"},
+      {RxDropReason::kAbortedByTx, "aborted-by-tx"},
+      {RxDropReason::kOff, "off"},
+  }};
+};
 
 // What the receiver knew about a frame (passed to the MAC and traces).
 struct RxInfo {

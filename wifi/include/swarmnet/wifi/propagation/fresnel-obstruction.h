@@ -13,8 +13,10 @@
 // safe to call concurrently; the caller caches per link.
 #pragma once
 
+#include <array>
 #include <vector>
 
+#include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/geometry/obstacle-set.h"
 #include "swarmnet/core/geometry/vec2.h"
 #include "swarmnet/wifi/propagation/knife-edge.h"
@@ -30,6 +32,15 @@ enum class MultiEdgeMethod {
   kEpsteinPeterson,
   // Only the single worst edge.
   kSingleWorst,
+};
+
+template <>
+struct EnumNames<MultiEdgeMethod> {
+  static constexpr std::array<EnumName<MultiEdgeMethod>, 3> kTable{{
+      {MultiEdgeMethod::kDeygout, "deygout"},
+      {MultiEdgeMethod::kEpsteinPeterson, "epstein-peterson"},
+      {MultiEdgeMethod::kSingleWorst, "single"},
+  }};
 };
 
 struct ObstructionConfig {

@@ -7,6 +7,10 @@
 // turning an obstruction's depth into the first zone into decibels.
 #pragma once
 
+#include <array>
+
+#include "swarmnet/core/enum-names.h"
+
 namespace swarmnet {
 
 // Below this v the approximate loss is defined as 0 dB (P.526-14 eq. 32) and
@@ -16,6 +20,14 @@ inline constexpr double kKnifeEdgeNoLossV = -0.78;
 enum class KnifeEdgeMethod {
   kExact,   // from the Fresnel integrals (eq. 31); ripples slightly below 0 dB for v < -0.7
   kApprox,  // P.526 closed form (eq. 32), 0 dB for v <= -0.78
+};
+
+template <>
+struct EnumNames<KnifeEdgeMethod> {
+  static constexpr std::array<EnumName<KnifeEdgeMethod>, 2> kTable{{
+      {KnifeEdgeMethod::kExact, "exact"},
+      {KnifeEdgeMethod::kApprox, "approx"},
+  }};
 };
 
 struct FresnelCS {

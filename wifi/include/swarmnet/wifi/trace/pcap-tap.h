@@ -7,11 +7,13 @@
 // received frames the signal and noise in dBm) or DLT 105 (plain 802.11).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "swarmnet/core/command-line.h"
+#include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/pcap-writer.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/wifi/device/wifi-net-device.h"
@@ -19,6 +21,15 @@
 namespace swarmnet {
 
 enum class PcapFormat { kRadiotap, kIeee80211 };
+
+// The --pcap-format values.
+template <>
+struct EnumNames<PcapFormat> {
+  static constexpr std::array<EnumName<PcapFormat>, 2> kTable{{
+      {PcapFormat::kRadiotap, "radiotap"},
+      {PcapFormat::kIeee80211, "80211"},
+  }};
+};
 
 class WifiPcapTap : public SimObject {
  public:
@@ -51,11 +62,12 @@ std::vector<WifiPcapTap*> EnablePcap(Simulation& sim, const std::vector<WifiNetD
 // offers, in one place:
 //   PcapOptions pcap;  pcap.Bind(cmd);  ...  pcap.Enable(sim, devices);
 struct PcapOptions {
-  std::string dir;  // empty: no pcap
-  std::string format = "radiotap";
+  std::string dir;                                                        // empty: no pcap
+  std::string format = std::string(EnumToString(PcapFormat::kRadiotap));  // a PcapFormat name
   void Bind(CommandLine& cmd);
   // Taps the devices if --pcap was given; throws std::runtime_error naming
-  // the directory if it cannot be written.
+  // the directory if it cannot be written, std::invalid_argument for a
+  // format that is not a PcapFormat name.
   void Enable(Simulation& sim, const std::vector<WifiNetDevice*>& devices) const;
 };
 

@@ -8,8 +8,11 @@
 //   B12 Power Management   B13 More Data   B14 Protected Frame   B15 +HTC/Order
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
+
+#include "swarmnet/core/enum-names.h"
 
 namespace swarmnet::wire {
 
@@ -49,19 +52,6 @@ constexpr std::optional<FrameKind> KindFromTypeSubtype(uint8_t type, uint8_t sub
     if (subtype == 13) return FrameKind::kAck;
   }
   return std::nullopt;
-}
-constexpr const char* ToString(FrameKind k) {
-  switch (k) {
-    case FrameKind::kData:
-      return "Data";
-    case FrameKind::kRts:
-      return "RTS";
-    case FrameKind::kCts:
-      return "CTS";
-    case FrameKind::kAck:
-      return "ACK";
-  }
-  return "?";
 }
 
 // The one-bit flags of Frame Control (B10-B15). To DS / From DS are not here:
@@ -123,3 +113,15 @@ struct FrameControl {
 };
 
 }  // namespace swarmnet::wire
+
+namespace swarmnet {
+template <>
+struct EnumNames<wire::FrameKind> {
+  static constexpr std::array<EnumName<wire::FrameKind>, 4> kTable{{
+      {wire::FrameKind::kData, "Data"},
+      {wire::FrameKind::kRts, "RTS"},
+      {wire::FrameKind::kCts, "CTS"},
+      {wire::FrameKind::kAck, "ACK"},
+  }};
+};
+}  // namespace swarmnet
