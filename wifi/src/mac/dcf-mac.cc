@@ -26,6 +26,12 @@ DcfChannelAccess::Params AccessParams(WifiStandard standard) {
   const MacTiming t = MacTimingFor(standard);
   return DcfChannelAccess::Params{t.slot, t.sifs, t.difs, t.eifs, t.cw_min, t.cw_max};
 }
+
+// The counter of each MacDropReason, in the enum's order.
+constexpr std::array<uint64_t DcfMac::Counters::*, 2> kDropCounter = {
+    &DcfMac::Counters::drop_queue_full,   // kQueueFull
+    &DcfMac::Counters::drop_retry_limit,  // kRetryLimit
+};
 }  // namespace
 
 DcfMac::DcfMac(Simulation& sim, WifiPhy& phy, std::unique_ptr<RateManager> rates, Mac48Address self,
@@ -67,13 +73,17 @@ Time DcfMac::AckTimeout(const WifiMode& response_mode) const {
 
 bool DcfMac::Enqueue(Packet msdu, Mac48Address dest) {
   if (queue_.size() >= config_.queue_limit) {
-    ++counters_.drop_queue_full;
-    drop(msdu, MacDropReason::kQueueFull);
+    Drop(msdu, MacDropReason::kQueueFull);
     return false;
   }
   queue_.emplace_back(std::move(msdu), dest);
   if (!current_) StartNext();
   return true;
+}
+
+void DcfMac::Drop(const Packet& msdu, MacDropReason why) {
+  ++(counters_.*kDropCounter[static_cast<size_t>(why)]);
+  drop(msdu, why);
 }
 
 void DcfMac::StartNext() {
@@ -188,9 +198,8 @@ void DcfMac::OnAttemptFailed() {
   uint32_t& count = long_frame ? o.long_retries : o.short_retries;
   const uint32_t limit = long_frame ? config_.long_retry_limit : config_.short_retry_limit;
   if (++count >= limit) {
-    ++counters_.drop_retry_limit;
     rates_->ReportFinalFailure(o.dest);
-    drop(o.msdu, MacDropReason::kRetryLimit);
+    Drop(o.msdu, MacDropReason::kRetryLimit);
     Finish(false);
     return;
   }

@@ -10,6 +10,21 @@
 
 namespace swarmnet {
 
+namespace {
+using Counters = WifiPhy::Counters;
+// The counter of each RxDropReason, in the enum's order.
+constexpr std::array<uint64_t Counters::*, 7> kDropCounter = {
+    &Counters::drop_below_sensitivity,  // kBelowSensitivity
+    &Counters::drop_sinr,               // kSinr
+    &Counters::drop_busy_rx,            // kBusyRx
+    &Counters::drop_busy_tx,            // kBusyTx
+    &Counters::drop_captured,           // kCaptured
+    &Counters::drop_aborted_by_tx,      // kAbortedByTx
+    &Counters::drop_off,                // kOff
+};
+static_assert(kDropCounter.size() == EnumNames<RxDropReason>::kTable.size());
+}  // namespace
+
 WifiPhyConfig WifiPhyConfig::Ns2WaveLan() {
   WifiPhyConfig c;
   c.standard = WifiStandard::k80211b;
@@ -129,29 +144,7 @@ RxInfo WifiPhy::MakeRxInfo(const Ppdu& p, double power_w) const {
 }
 
 void WifiPhy::Drop(const Ppdu& p, RxDropReason why) {
-  switch (why) {
-    case RxDropReason::kBelowSensitivity:
-      ++counters_.drop_below_sensitivity;
-      break;
-    case RxDropReason::kSinr:
-      ++counters_.drop_sinr;
-      break;
-    case RxDropReason::kBusyRx:
-      ++counters_.drop_busy_rx;
-      break;
-    case RxDropReason::kBusyTx:
-      ++counters_.drop_busy_tx;
-      break;
-    case RxDropReason::kCaptured:
-      ++counters_.drop_captured;
-      break;
-    case RxDropReason::kAbortedByTx:
-      ++counters_.drop_aborted_by_tx;
-      break;
-    case RxDropReason::kOff:
-      ++counters_.drop_off;
-      break;
-  }
+  ++(counters_.*kDropCounter[static_cast<size_t>(why)]);
   SWARMNET_LOG(log_, kDebug) << "node " << node_id_ << " drops frame from " << p.tx_node << ": "
                              << EnumToString(why);
   rx_drop(p.psdu, why);

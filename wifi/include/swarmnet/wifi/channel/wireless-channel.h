@@ -12,12 +12,14 @@
 // margin, and queries are widened by that drift.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
 #include <vector>
 
 #include "swarmnet/core/channel.h"
+#include "swarmnet/core/counter-fields.h"
 #include "swarmnet/core/geometry/spatial-grid.h"
 #include "swarmnet/core/mobility-model.h"
 #include "swarmnet/core/simulation.h"
@@ -72,6 +74,16 @@ class WirelessChannel : public Channel, public SimObject {
   struct Counters {
     uint64_t transmissions = 0, deliveries = 0, candidates = 0, below_floor = 0;
     uint64_t loss_cache_hits = 0, loss_cache_misses = 0, grid_refreshes = 0;
+
+    static constexpr std::array<CounterField<Counters>, 7> kFields{{
+        {"transmissions", &Counters::transmissions},
+        {"deliveries", &Counters::deliveries},
+        {"candidates", &Counters::candidates},
+        {"below_floor", &Counters::below_floor},
+        {"loss_cache_hits", &Counters::loss_cache_hits},
+        {"loss_cache_misses", &Counters::loss_cache_misses},
+        {"grid_refreshes", &Counters::grid_refreshes},
+    }};
   };
   const Counters& GetCounters() const { return counters_; }
 
@@ -111,5 +123,8 @@ class WirelessChannel : public Channel, public SimObject {
   uint64_t next_ppdu_id_ = 0;
   Counters counters_;
 };
+
+static_assert(CountersCovered<WirelessChannel::Counters>(),
+              "WirelessChannel::Counters::kFields misses a member");
 
 }  // namespace swarmnet

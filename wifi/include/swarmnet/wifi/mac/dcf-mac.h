@@ -8,11 +8,13 @@
 // receiver checks.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <unordered_map>
 
+#include "swarmnet/core/counter-fields.h"
 #include "swarmnet/core/event-id.h"
 #include "swarmnet/core/inline-function.h"
 #include "swarmnet/core/log.h"
@@ -82,10 +84,30 @@ class DcfMac {
     uint64_t ack_timeouts = 0, cts_timeouts = 0;
     uint64_t rts_tx = 0, cts_rx = 0;  // RTS sent; CTS received (completed RTS/CTS exchanges)
     uint64_t ack_tx = 0, cts_tx = 0;
-    uint64_t drop_queue_full = 0, drop_retry_limit = 0;
+    uint64_t drop_queue_full = 0, drop_retry_limit = 0;  // the `drop` trace, by MacDropReason
     uint64_t rx_data = 0, rx_duplicates = 0;
     uint64_t rx_errors = 0;  // frames received in error (FCS failures): collisions and fading
     uint64_t nav_updates = 0, nav_resets = 0;
+
+    static constexpr std::array<CounterField<Counters>, 17> kFields{{
+        {"data_tx", &Counters::data_tx},
+        {"broadcast_tx", &Counters::broadcast_tx},
+        {"unicast_delivered", &Counters::unicast_delivered},
+        {"retries", &Counters::retries},
+        {"ack_timeouts", &Counters::ack_timeouts},
+        {"cts_timeouts", &Counters::cts_timeouts},
+        {"rts_tx", &Counters::rts_tx},
+        {"cts_rx", &Counters::cts_rx},
+        {"ack_tx", &Counters::ack_tx},
+        {"cts_tx", &Counters::cts_tx},
+        {"drop_queue_full", &Counters::drop_queue_full},
+        {"drop_retry_limit", &Counters::drop_retry_limit},
+        {"rx_data", &Counters::rx_data},
+        {"rx_duplicates", &Counters::rx_duplicates},
+        {"rx_errors", &Counters::rx_errors},
+        {"nav_updates", &Counters::nav_updates},
+        {"nav_resets", &Counters::nav_resets},
+    }};
   };
   const Counters& GetCounters() const { return counters_; }
 
@@ -107,6 +129,8 @@ class DcfMac {
   void TransmitMpdu(const wire::Ieee80211Header& h, const Packet* body, const WifiMode& mode);
   void OnResponseTimeout();
   void OnAttemptFailed();
+  // Counts the drop and fires the `drop` trace.
+  void Drop(const Packet& msdu, MacDropReason why);
   void Finish(bool delivered);
   void OnRxOk(Packet psdu, const RxInfo& info);
   void OnRxError(const RxInfo& info);
@@ -142,5 +166,7 @@ class DcfMac {
   ForwardUpCallback promisc_up_;
   Counters counters_;
 };
+
+static_assert(CountersCovered<DcfMac::Counters>(), "DcfMac::Counters::kFields misses a member");
 
 }  // namespace swarmnet

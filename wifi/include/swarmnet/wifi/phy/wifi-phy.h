@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmnet/core/counter-fields.h"
 #include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/event-id.h"
 #include "swarmnet/core/inline-function.h"
@@ -163,15 +164,30 @@ class WifiPhy {
 
   struct Counters {
     uint64_t tx = 0, rx_ok = 0;
+    // The `rx_drop` trace, by RxDropReason.
     uint64_t drop_below_sensitivity = 0, drop_sinr = 0, drop_busy_rx = 0, drop_busy_tx = 0;
     uint64_t drop_captured = 0, drop_aborted_by_tx = 0, drop_off = 0;
-    uint64_t captures = 0;
+    uint64_t captures = 0;  // receptions taken over by a stronger frame
+
+    static constexpr std::array<CounterField<Counters>, 10> kFields{{
+        {"tx", &Counters::tx},
+        {"rx_ok", &Counters::rx_ok},
+        {"drop_below_sensitivity", &Counters::drop_below_sensitivity},
+        {"drop_sinr", &Counters::drop_sinr},
+        {"drop_busy_rx", &Counters::drop_busy_rx},
+        {"drop_busy_tx", &Counters::drop_busy_tx},
+        {"drop_captured", &Counters::drop_captured},
+        {"drop_aborted_by_tx", &Counters::drop_aborted_by_tx},
+        {"drop_off", &Counters::drop_off},
+        {"captures", &Counters::captures},
+    }};
   };
   const Counters& GetCounters() const { return counters_; }
 
  private:
   void EndTx();
   void EndReceive(uint64_t ppdu_id);
+  // Counts the drop and fires the `rx_drop` trace.
   void Drop(const Ppdu& p, RxDropReason why);
   void AbortReception(RxDropReason why);
   void BeginReceive(const PpduRef& ppdu, double power_w);
@@ -208,5 +224,7 @@ class WifiPhy {
   RxErrorCallback rx_error_cb_;
   Counters counters_;
 };
+
+static_assert(CountersCovered<WifiPhy::Counters>(), "WifiPhy::Counters::kFields misses a member");
 
 }  // namespace swarmnet
