@@ -219,7 +219,7 @@ TEST(DcfMac, BadConfigIsAClearError) {
     c.Validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("short_retry_limit"), std::string::npos);
+    EXPECT_STREQ(e.what(), "DcfMacConfig: short_retry_limit must be 1..255");
   }
   WifiHelper w;
   w.rate_mbps = 3;

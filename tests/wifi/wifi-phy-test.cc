@@ -291,7 +291,12 @@ TEST(WifiPhy, BadConfigIsAClearError) {
   }
   c = WifiPhyConfig();
   c.tx_power_dbm = 99;
-  EXPECT_THROW(WifiPhy(sim, c, 0), std::invalid_argument);
+  try {
+    WifiPhy p(sim, c, 0);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "WifiPhyConfig: tx_power_dbm must be in [-50, 50] dBm");
+  }
 }
 
 // The grid finds exactly the receivers a brute-force scan would.

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "config-check.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/wifi/wire/fcs.h"
 
@@ -12,9 +13,7 @@ namespace swarmnet {
 using namespace wire;  // frames, FCS and LLC/SNAP
 
 void DcfMacConfig::Validate() const {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("DcfMacConfig: " + what);
-  };
+  const ConfigCheck require("DcfMacConfig");
   require(short_retry_limit >= 1 && short_retry_limit <= 255, "short_retry_limit must be 1..255");
   require(long_retry_limit >= 1 && long_retry_limit <= 255, "long_retry_limit must be 1..255");
   require(queue_limit >= 1, "queue_limit must be >= 1 packet");
@@ -180,12 +179,16 @@ void DcfMac::OnResponseTimeout() {
     timeout_passed_rx_ = true;
     return;
   }
-  if (waiting_ == Waiting::kAck) {
-    ++counters_.ack_timeouts;
-  } else {
-    ++counters_.cts_timeouts;
-  }
+  OnResponseMissing();
+}
+
+void DcfMac::OnResponseMissing() {
+  ++(waiting_ == Waiting::kAck ? counters_.ack_timeouts : counters_.cts_timeouts);
   OnAttemptFailed();
+}
+
+void DcfMac::FailIfTimedOutDuringRx() {
+  if (waiting_ != Waiting::kNothing && timeout_passed_rx_) OnResponseMissing();
 }
 
 void DcfMac::OnAttemptFailed() {
@@ -223,19 +226,10 @@ void DcfMac::Finish(bool delivered) {
 
 void DcfMac::OnRxError(const RxInfo&) {
   ++counters_.rx_errors;
-  if (waiting_ != Waiting::kNothing && timeout_passed_rx_) {
-    (waiting_ == Waiting::kAck ? counters_.ack_timeouts : counters_.cts_timeouts)++;
-    OnAttemptFailed();
-  }
+  FailIfTimedOutDuringRx();
 }
 
 void DcfMac::OnRxOk(Packet psdu, const RxInfo& info) {
-  auto fail_pending = [this] {
-    if (waiting_ != Waiting::kNothing && timeout_passed_rx_) {
-      (waiting_ == Waiting::kAck ? counters_.ack_timeouts : counters_.cts_timeouts)++;
-      OnAttemptFailed();
-    }
-  };
   // Every receiver of a transmission sees the same bytes: check once.
   bool fcs_ok;
   if (info.ppdu != nullptr && info.ppdu->fcs_ok >= 0) {
@@ -246,17 +240,17 @@ void DcfMac::OnRxOk(Packet psdu, const RxInfo& info) {
   }
   if (!fcs_ok) {
     ++counters_.rx_errors;
-    fail_pending();
+    FailIfTimedOutDuringRx();
     return;
   }
   auto view = Ieee80211HeaderView::Check(psdu.Bytes());
   if (!view) {
-    fail_pending();
+    FailIfTimedOutDuringRx();
     return;
   }
   auto header = Ieee80211Header::Parse(*view);
   if (!header) {
-    fail_pending();
+    FailIfTimedOutDuringRx();
     return;
   }
   mpdu_rx(psdu, info);
@@ -266,7 +260,7 @@ void DcfMac::OnRxOk(Packet psdu, const RxInfo& info) {
   const bool was_waiting = waiting_ != Waiting::kNothing;
   HandleFrame(*header, std::move(body), info);
   // Anything other than the awaited response, after the timeout, fails it.
-  if (was_waiting && waiting_ != Waiting::kNothing && timeout_passed_rx_) fail_pending();
+  if (was_waiting) FailIfTimedOutDuringRx();
 }
 
 void DcfMac::HandleFrame(const Ieee80211Header& h, Packet body, const RxInfo& info) {

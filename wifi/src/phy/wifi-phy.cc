@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "config-check.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/wifi/channel/wireless-channel.h"
 #include "swarmnet/wifi/phy/noise.h"
@@ -49,9 +50,7 @@ double WifiPhyConfig::FrequencyHz() const {
 }
 
 void WifiPhyConfig::Validate() const {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("WifiPhyConfig: " + what);
-  };
+  const ConfigCheck require("WifiPhyConfig");
   require(std::isfinite(tx_power_dbm) && tx_power_dbm >= -50 && tx_power_dbm <= 50,
           "tx_power_dbm must be in [-50, 50] dBm");
   require(noise_figure_db >= 0 && noise_figure_db <= 30, "noise_figure_db must be in [0, 30] dB");

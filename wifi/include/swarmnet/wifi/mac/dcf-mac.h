@@ -128,6 +128,11 @@ class DcfMac {
   void SendData();
   void TransmitMpdu(const wire::Ieee80211Header& h, const Packet* body, const WifiMode& mode);
   void OnResponseTimeout();
+  // The awaited CTS or ACK did not come: count the timeout, retry or give up.
+  void OnResponseMissing();
+  // A timeout that fired while a frame was arriving is decided by that frame:
+  // unless it was the awaited response, the attempt has failed (§10.3.2.9).
+  void FailIfTimedOutDuringRx();
   void OnAttemptFailed();
   // Counts the drop and fires the `drop` trace.
   void Drop(const Packet& msdu, MacDropReason why);
