@@ -18,6 +18,7 @@
 #include "support/alloc-counter.h"
 #include "swarmnet/core/geometry/obstacle-set.h"
 #include "swarmnet/core/geometry/obstacle.h"
+#include "swarmnet/wifi/ns2-wavelan.h"
 #include "swarmnet/wifi/propagation/fresnel-obstruction.h"
 #include "swarmnet/wifi/propagation/friis-loss.h"
 #include "swarmnet/wifi/propagation/log-distance-loss.h"

@@ -6,8 +6,8 @@
 #include "config-check.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/wifi/channel/wireless-channel.h"
+#include "swarmnet/wifi/ns2-wavelan.h"
 #include "swarmnet/wifi/phy/noise.h"
-#include "swarmnet/wifi/propagation/two-ray-ground-loss.h"
 
 namespace swarmnet {
 

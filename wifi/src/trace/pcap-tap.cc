@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "swarmnet/core/command-line.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/wifi/wire/radiotap.h"
 

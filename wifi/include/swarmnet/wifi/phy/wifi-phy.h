@@ -56,7 +56,7 @@ struct WifiPhyConfig {
 
   // ns-2's classic WaveLAN (Lucent 914 MHz, 2 Mbit/s) setup: 24.5 dBm, RXThresh
   // for a 250 m receive range and CSThresh for 550 m carrier sense with
-  // two-ray ground and 1.5 m antennas (values from two-ray-ground-loss.h).
+  // two-ray ground and 1.5 m antennas (values from ns2-wavelan.h).
   static WifiPhyConfig Ns2WaveLan();
 
   double FrequencyHz() const;

@@ -12,13 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "swarmnet/core/command-line.h"
 #include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/pcap-writer.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/wifi/device/wifi-net-device.h"
 
 namespace swarmnet {
+
+class CommandLine;
 
 enum class PcapFormat { kRadiotap, kIeee80211 };
 
