@@ -84,7 +84,7 @@ std::vector<std::vector<std::string>> SplitRows(const std::string& text) {
 }
 
 struct Sample {
-  Ieee80211Header header;
+  Ieee80211HeaderRepr header;
   Bytes body;
   const char* type_subtype;  // as tshark prints wlan.fc.type_subtype
 };
@@ -98,10 +98,10 @@ std::vector<Sample> Samples() {
   for (uint8_t x : {0x01, 0x02, 0x03, 0x04, 0x05}) body.push_back(x);
   // Table 9-1 codes, as tshark combines them: type << 4 | subtype.
   return {
-      {Ieee80211Header::Rts(b, a, 1000), {}, "0x001b"},
-      {Ieee80211Header::Cts(a, 700), {}, "0x001c"},
-      {Ieee80211Header::Data(b, a, bssid, 1234, 44), body, "0x0020"},
-      {Ieee80211Header::Ack(a, 0), {}, "0x001d"},
+      {Ieee80211HeaderRepr::Rts(b, a, 1000), {}, "0x001b"},
+      {Ieee80211HeaderRepr::Cts(a, 700), {}, "0x001c"},
+      {Ieee80211HeaderRepr::Data(b, a, bssid, 1234, 44), body, "0x0020"},
+      {Ieee80211HeaderRepr::Ack(a, 0), {}, "0x001d"},
   };
 }
 
@@ -159,8 +159,8 @@ TEST(WifiPcapTsharkTest, DetectsCorruptedFcs) {
   {
     auto w = PcapWriter::Open(tmp.path(), kLinkTypeIeee80211, nullptr);
     ASSERT_NE(w, nullptr);
-    Bytes f =
-        EmitMpdu(Ieee80211Header::Ack(Mac48Address::FromNodeIndex(3), 0), {}, FcsMode::kPresent);
+    Bytes f = EmitMpdu(Ieee80211HeaderRepr::Ack(Mac48Address::FromNodeIndex(3), 0), {},
+                       FcsMode::kPresent);
     f[5] ^= 0x10;
     w->Write(MicroSeconds(1), f);
   }

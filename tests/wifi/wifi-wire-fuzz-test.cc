@@ -26,8 +26,8 @@ Mac48Address RandomAddress(std::mt19937& rng) {
   return Mac48Address(b);
 }
 
-Ieee80211Header RandomHeader(std::mt19937& rng) {
-  Ieee80211Header h;
+Ieee80211HeaderRepr RandomHeader(std::mt19937& rng) {
+  Ieee80211HeaderRepr h;
   h.kind = static_cast<FrameKind>(rng() % 4);
   const uint32_t f = rng();
   h.flags = {(f & 1) != 0, (f & 2) != 0, (f & 4) != 0, (f & 8) != 0, (f & 16) != 0, (f & 32) != 0};
@@ -65,7 +65,7 @@ struct Reached {
 void ExerciseAllParsers(std::span<const uint8_t> b, Reached& reached) {
   if (auto v = Ieee80211HeaderView::Check(b)) {
     ASSERT_LE(v->HeaderLen(), b.size());
-    if (auto h = Ieee80211Header::Parse(*v)) {
+    if (auto h = Ieee80211HeaderRepr::Parse(*v)) {
       ++reached.header;
       // A header that parses re-emits to the very same octets.
       Bytes again(h->BufferLen());
@@ -156,7 +156,7 @@ TEST(WifiWireFuzzTest, RandomBytesNeverCrash) {
 TEST(WifiWireFuzzTest, RandomFramesRoundTripAndTruncate) {
   std::mt19937 rng(77);
   for (int i = 0; i < 20000; ++i) {
-    const Ieee80211Header h = RandomHeader(rng);
+    const Ieee80211HeaderRepr h = RandomHeader(rng);
     Bytes body;
     if (h.kind == FrameKind::kData) {
       body.resize(LlcSnapView::kLen + rng() % 32);

@@ -85,7 +85,7 @@ Bytes DataBody() {
 TEST(FrameControlTest, BitPositions) {
   // §9.2.4.1, Figure 9-3: the first octet holds version/type/subtype and the
   // second the flags, B8 (To DS) as its LSB.
-  FrameControl fc = FrameControl::For(FrameKind::kData);
+  FrameControlRepr fc = FrameControlRepr::For(FrameKind::kData);
   EXPECT_EQ(fc.Pack(), 0x0008);
   fc.flags.retry = true;
   EXPECT_EQ(fc.Pack(), 0x0808);
@@ -96,9 +96,9 @@ TEST(FrameControlTest, BitPositions) {
   fc.flags.order = true;
   fc.to_ds = true;
   EXPECT_EQ(fc.Pack(), 0x8108);
-  EXPECT_EQ(FrameControl::For(FrameKind::kAck).Pack(), 0x00d4);
+  EXPECT_EQ(FrameControlRepr::For(FrameKind::kAck).Pack(), 0x00d4);
   for (unsigned raw = 0; raw <= 0xFFFF; ++raw) {
-    ASSERT_EQ(FrameControl::Unpack(static_cast<uint16_t>(raw)).Pack(), raw);
+    ASSERT_EQ(FrameControlRepr::Unpack(static_cast<uint16_t>(raw)).Pack(), raw);
   }
 }
 
@@ -155,7 +155,7 @@ TEST(FcsTest, ShortInputs) {
 }
 
 TEST(Ieee80211HeaderTest, EmitsDataFrameByteExact) {
-  const auto h = Ieee80211Header::Data(kSta2, kSta1, kBssid, 0x123, 44);
+  const auto h = Ieee80211HeaderRepr::Data(kSta2, kSta1, kBssid, 0x123, 44);
   EXPECT_EQ(h.BufferLen(), 24u);
   EXPECT_EQ(EmitMpdu(h, DataBody(), FcsMode::kPresent), kDataFrame);
   EXPECT_EQ(EmitMpdu(h, DataBody(), FcsMode::kAbsent),
@@ -163,9 +163,9 @@ TEST(Ieee80211HeaderTest, EmitsDataFrameByteExact) {
 }
 
 TEST(Ieee80211HeaderTest, EmitsControlFramesByteExact) {
-  const auto rts = Ieee80211Header::Rts(kSta2, kSta1, 500);
-  const auto cts = Ieee80211Header::Cts(kSta1, 274);
-  const auto ack = Ieee80211Header::Ack(kSta1, 0);
+  const auto rts = Ieee80211HeaderRepr::Rts(kSta2, kSta1, 500);
+  const auto cts = Ieee80211HeaderRepr::Cts(kSta1, 274);
+  const auto ack = Ieee80211HeaderRepr::Ack(kSta1, 0);
   EXPECT_EQ(rts.BufferLen(), 16u);
   EXPECT_EQ(cts.BufferLen(), 10u);
   EXPECT_EQ(ack.BufferLen(), 10u);
@@ -189,14 +189,14 @@ TEST(Ieee80211HeaderTest, ParsesReferenceFrames) {
 
   auto rts = ParseMpdu(kRtsFrame, FcsMode::kPresent);
   ASSERT_TRUE(rts);
-  EXPECT_EQ(rts->header, Ieee80211Header::Rts(kSta2, kSta1, 500));
+  EXPECT_EQ(rts->header, Ieee80211HeaderRepr::Rts(kSta2, kSta1, 500));
   EXPECT_TRUE(rts->body.empty());
   auto cts = ParseMpdu(kCtsFrame, FcsMode::kPresent);
   ASSERT_TRUE(cts);
-  EXPECT_EQ(cts->header, Ieee80211Header::Cts(kSta1, 274));
+  EXPECT_EQ(cts->header, Ieee80211HeaderRepr::Cts(kSta1, 274));
   auto ack = ParseMpdu(kAckFrame, FcsMode::kPresent);
   ASSERT_TRUE(ack);
-  EXPECT_EQ(ack->header, Ieee80211Header::Ack(kSta1, 0));
+  EXPECT_EQ(ack->header, Ieee80211HeaderRepr::Ack(kSta1, 0));
 }
 
 TEST(Ieee80211HeaderTest, RoundTripsAllFieldsAndFlags) {
@@ -207,13 +207,13 @@ TEST(Ieee80211HeaderTest, RoundTripsAllFieldsAndFlags) {
   flags.more_data = true;
   flags.protected_frame = true;
   flags.order = true;
-  std::vector<Ieee80211Header> cases = {
-      Ieee80211Header::Data(kSta2, kSta1, kBssid, 0, 0),
-      Ieee80211Header::Data(Mac48Address::Broadcast(), kSta1, kBssid, kMaxSequenceNumber,
-                            kMaxDurationUs, flags),
-      Ieee80211Header::Rts(kSta2, kSta1, kMaxDurationUs),
-      Ieee80211Header::Cts(kSta2, 1),
-      Ieee80211Header::Ack(kSta1, 12345),
+  std::vector<Ieee80211HeaderRepr> cases = {
+      Ieee80211HeaderRepr::Data(kSta2, kSta1, kBssid, 0, 0),
+      Ieee80211HeaderRepr::Data(Mac48Address::Broadcast(), kSta1, kBssid, kMaxSequenceNumber,
+                                kMaxDurationUs, flags),
+      Ieee80211HeaderRepr::Rts(kSta2, kSta1, kMaxDurationUs),
+      Ieee80211HeaderRepr::Cts(kSta2, 1),
+      Ieee80211HeaderRepr::Ack(kSta1, 12345),
   };
   cases[0].fragment_number = kMaxFragmentNumber;
   cases[3].flags.power_management = true;
@@ -223,7 +223,7 @@ TEST(Ieee80211HeaderTest, RoundTripsAllFieldsAndFlags) {
     auto view = Ieee80211HeaderView::Check(buf);
     ASSERT_TRUE(view);
     EXPECT_EQ(view->Kind(), h.kind);
-    auto back = Ieee80211Header::Parse(*view);
+    auto back = Ieee80211HeaderRepr::Parse(*view);
     ASSERT_TRUE(back);
     EXPECT_EQ(*back, h) << EnumToString(h.kind);
   }
@@ -231,7 +231,7 @@ TEST(Ieee80211HeaderTest, RoundTripsAllFieldsAndFlags) {
 
 TEST(Ieee80211HeaderTest, SequenceControlLayout) {
   // §9.2.4.4.1, Figure 9-9: fragment number in B0-B3, sequence in B4-B15.
-  auto h = Ieee80211Header::Data(kSta2, kSta1, kBssid, 0xABC);
+  auto h = Ieee80211HeaderRepr::Data(kSta2, kSta1, kBssid, 0xABC);
   h.fragment_number = 0x5;
   EXPECT_EQ(h.SequenceControl(), 0xABC5);
   Bytes buf(h.BufferLen());
@@ -289,7 +289,7 @@ TEST(Ieee80211HeaderTest, RejectsWhatAnIbssDcfDoesNotSend) {
     v[3] = 0x80;  // Duration/ID with bit 15 set (CFP / AID)
     auto view = check(v);
     ASSERT_TRUE(view);
-    EXPECT_EQ(Ieee80211Header::Parse(*view).error(), ParseError::kUnsupported);
+    EXPECT_EQ(Ieee80211HeaderRepr::Parse(*view).error(), ParseError::kUnsupported);
   }
   {
     Bytes v(kAckFrame.begin(), kAckFrame.end() - 4);

@@ -110,7 +110,7 @@ void DcfMac::OnAccessGranted() {
   }
 }
 
-void DcfMac::TransmitMpdu(const Ieee80211Header& h, const Packet* body, const WifiMode& mode) {
+void DcfMac::TransmitMpdu(const Ieee80211HeaderRepr& h, const Packet* body, const WifiMode& mode) {
   Packet psdu = body != nullptr ? *body : Packet(0);
   h.Emit(psdu.Prepend(h.BufferLen()));
   psdu.Append(kFcsLen);
@@ -130,7 +130,7 @@ void DcfMac::SendRts() {
   const Time nav = sifs + PpduDuration(ctl, pre, kAckBytes) + sifs +
                    PpduDuration(data_mode, pre, data_bytes) + sifs +
                    PpduDuration(ctl, pre, kAckBytes);
-  const Ieee80211Header rts = Ieee80211Header::Rts(o.dest, self_, DurationUs(nav));
+  const Ieee80211HeaderRepr rts = Ieee80211HeaderRepr::Rts(o.dest, self_, DurationUs(nav));
   ++counters_.rts_tx;
   const Time rts_time = PpduDuration(ctl, pre, static_cast<uint32_t>(rts.BufferLen() + kFcsLen));
   const Time timeout = rts_time + AckTimeout(ctl);
@@ -151,8 +151,8 @@ void DcfMac::SendData() {
       group ? Time() : access_.GetParams().sifs + PpduDuration(ack_mode, pre, kAckBytes);
   FrameFlags flags;
   flags.retry = o.short_retries + o.long_retries > 0;
-  const Ieee80211Header h =
-      Ieee80211Header::Data(o.dest, self_, config_.bssid, o.seq, DurationUs(nav), flags);
+  const Ieee80211HeaderRepr h =
+      Ieee80211HeaderRepr::Data(o.dest, self_, config_.bssid, o.seq, DurationUs(nav), flags);
   ++counters_.data_tx;
   if (flags.retry) ++counters_.retries;
   const Time tx_time =
@@ -248,7 +248,7 @@ void DcfMac::OnRxOk(Packet psdu, const RxInfo& info) {
     FailIfTimedOutDuringRx();
     return;
   }
-  auto header = Ieee80211Header::Parse(*view);
+  auto header = Ieee80211HeaderRepr::Parse(*view);
   if (!header) {
     FailIfTimedOutDuringRx();
     return;
@@ -263,7 +263,7 @@ void DcfMac::OnRxOk(Packet psdu, const RxInfo& info) {
   if (was_waiting) FailIfTimedOutDuringRx();
 }
 
-void DcfMac::HandleFrame(const Ieee80211Header& h, Packet body, const RxInfo& info) {
+void DcfMac::HandleFrame(const Ieee80211HeaderRepr& h, Packet body, const RxInfo& info) {
   const bool for_me = h.addr1 == self_;
   if (!for_me) UpdateNav(h, sim_.Now());
   switch (h.kind) {
@@ -295,7 +295,8 @@ void DcfMac::HandleFrame(const Ieee80211Header& h, Packet body, const RxInfo& in
         const WifiMode& mode = ResponseMode(*info.mode);
         const Time cts_time = PpduDuration(mode, phy_.Config().preamble, kAckBytes);
         const Time left = MicroSeconds(int64_t{h.duration_us}) - sifs - cts_time;
-        RespondAfterSifs(Ieee80211Header::Cts(h.addr2, DurationUs(std::max(left, Time()))), mode);
+        RespondAfterSifs(Ieee80211HeaderRepr::Cts(h.addr2, DurationUs(std::max(left, Time()))),
+                         mode);
         ++counters_.cts_tx;
       }
       return;
@@ -303,7 +304,7 @@ void DcfMac::HandleFrame(const Ieee80211Header& h, Packet body, const RxInfo& in
       break;
   }
   if (for_me) {
-    RespondAfterSifs(Ieee80211Header::Ack(h.addr2, 0), ResponseMode(*info.mode));
+    RespondAfterSifs(Ieee80211HeaderRepr::Ack(h.addr2, 0), ResponseMode(*info.mode));
     ++counters_.ack_tx;
     if (IsDuplicate(h)) {
       ++counters_.rx_duplicates;
@@ -319,7 +320,7 @@ void DcfMac::HandleFrame(const Ieee80211Header& h, Packet body, const RxInfo& in
   }
 }
 
-bool DcfMac::IsDuplicate(const Ieee80211Header& h) {
+bool DcfMac::IsDuplicate(const Ieee80211HeaderRepr& h) {
   // §10.3.2.11: a retransmission (Retry set) with the same <TA, sequence
   // control> as the last frame from that TA is a duplicate.
   const uint16_t sc = h.SequenceControl();
@@ -330,7 +331,7 @@ bool DcfMac::IsDuplicate(const Ieee80211Header& h) {
   return dup;
 }
 
-void DcfMac::RespondAfterSifs(const Ieee80211Header& h, const WifiMode& mode) {
+void DcfMac::RespondAfterSifs(const Ieee80211HeaderRepr& h, const WifiMode& mode) {
   // Responses go out SIFS after the frame, without carrier sense (§10.3.2.3.3).
   sim_.Schedule(access_.GetParams().sifs, [this, h, &mode] {
     if (phy_.State() == WifiPhyState::kTx || phy_.State() == WifiPhyState::kOff) return;
@@ -338,7 +339,7 @@ void DcfMac::RespondAfterSifs(const Ieee80211Header& h, const WifiMode& mode) {
   });
 }
 
-void DcfMac::UpdateNav(const Ieee80211Header& h, Time rx_end) {
+void DcfMac::UpdateNav(const Ieee80211HeaderRepr& h, Time rx_end) {
   if (h.duration_us == 0) return;
   const Time until = rx_end + MicroSeconds(int64_t{h.duration_us});
   if (until <= access_.NavEnd()) return;

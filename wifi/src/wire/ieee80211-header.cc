@@ -2,10 +2,10 @@
 
 namespace swarmnet::wire {
 
-Ieee80211Header Ieee80211Header::Data(const Mac48Address& da, const Mac48Address& sa,
-                                      const Mac48Address& bssid, uint16_t sequence_number,
-                                      uint16_t duration_us, FrameFlags flags) {
-  Ieee80211Header h;
+Ieee80211HeaderRepr Ieee80211HeaderRepr::Data(const Mac48Address& da, const Mac48Address& sa,
+                                              const Mac48Address& bssid, uint16_t sequence_number,
+                                              uint16_t duration_us, FrameFlags flags) {
+  Ieee80211HeaderRepr h;
   h.kind = FrameKind::kData;
   h.flags = flags;
   h.duration_us = duration_us;
@@ -16,9 +16,9 @@ Ieee80211Header Ieee80211Header::Data(const Mac48Address& da, const Mac48Address
   return h;
 }
 
-Ieee80211Header Ieee80211Header::Rts(const Mac48Address& ra, const Mac48Address& ta,
-                                     uint16_t duration_us) {
-  Ieee80211Header h;
+Ieee80211HeaderRepr Ieee80211HeaderRepr::Rts(const Mac48Address& ra, const Mac48Address& ta,
+                                             uint16_t duration_us) {
+  Ieee80211HeaderRepr h;
   h.kind = FrameKind::kRts;
   h.duration_us = duration_us;
   h.addr1 = ra;
@@ -26,24 +26,24 @@ Ieee80211Header Ieee80211Header::Rts(const Mac48Address& ra, const Mac48Address&
   return h;
 }
 
-Ieee80211Header Ieee80211Header::Cts(const Mac48Address& ra, uint16_t duration_us) {
-  Ieee80211Header h;
+Ieee80211HeaderRepr Ieee80211HeaderRepr::Cts(const Mac48Address& ra, uint16_t duration_us) {
+  Ieee80211HeaderRepr h;
   h.kind = FrameKind::kCts;
   h.duration_us = duration_us;
   h.addr1 = ra;
   return h;
 }
 
-Ieee80211Header Ieee80211Header::Ack(const Mac48Address& ra, uint16_t duration_us) {
-  Ieee80211Header h;
+Ieee80211HeaderRepr Ieee80211HeaderRepr::Ack(const Mac48Address& ra, uint16_t duration_us) {
+  Ieee80211HeaderRepr h;
   h.kind = FrameKind::kAck;
   h.duration_us = duration_us;
   h.addr1 = ra;
   return h;
 }
 
-Result<Ieee80211Header> Ieee80211Header::Parse(const Ieee80211HeaderView& view) {
-  Ieee80211Header h;
+Result<Ieee80211HeaderRepr> Ieee80211HeaderRepr::Parse(const Ieee80211HeaderView& view) {
+  Ieee80211HeaderRepr h;
   h.kind = view.Kind();
   h.flags = view.Fc().flags;
   const uint16_t duration_id = view.DurationId();
@@ -60,12 +60,12 @@ Result<Ieee80211Header> Ieee80211Header::Parse(const Ieee80211HeaderView& view) 
   return h;
 }
 
-void Ieee80211Header::Emit(std::span<uint8_t> out) const {
+void Ieee80211HeaderRepr::Emit(std::span<uint8_t> out) const {
   assert(out.size() >= BufferLen());
   assert(duration_us <= kMaxDurationUs);
   assert(sequence_number <= kMaxSequenceNumber && fragment_number <= kMaxFragmentNumber);
   uint8_t* p = out.data();
-  StoreLe16(p, FrameControl::For(kind, flags).Pack());
+  StoreLe16(p, FrameControlRepr::For(kind, flags).Pack());
   StoreLe16(p + 2, static_cast<uint16_t>(duration_us & kMaxDurationUs));
   addr1.CopyTo(p + 4);
   if (HasAddr2(kind)) addr2.CopyTo(p + 10);

@@ -5,7 +5,7 @@
 
 namespace swarmnet::wire {
 
-void EmitMpdu(const Ieee80211Header& h, std::span<const uint8_t> body, FcsMode fcs,
+void EmitMpdu(const Ieee80211HeaderRepr& h, std::span<const uint8_t> body, FcsMode fcs,
               std::span<uint8_t> out) {
   assert(h.kind == FrameKind::kData || body.empty());
   const size_t len = MpduLen(h, body.size(), fcs);
@@ -16,14 +16,14 @@ void EmitMpdu(const Ieee80211Header& h, std::span<const uint8_t> body, FcsMode f
   if (fcs == FcsMode::kPresent) WriteFcs(out);
 }
 
-std::vector<uint8_t> EmitMpdu(const Ieee80211Header& h, std::span<const uint8_t> body,
+std::vector<uint8_t> EmitMpdu(const Ieee80211HeaderRepr& h, std::span<const uint8_t> body,
                               FcsMode fcs) {
   std::vector<uint8_t> out(MpduLen(h, body.size(), fcs));
   EmitMpdu(h, body, fcs, out);
   return out;
 }
 
-Result<Mpdu> ParseMpdu(std::span<const uint8_t> frame, FcsMode fcs) {
+Result<MpduRepr> ParseMpdu(std::span<const uint8_t> frame, FcsMode fcs) {
   std::span<const uint8_t> unprotected = frame;
   if (fcs == FcsMode::kPresent) {
     constexpr size_t kShortest = HeaderLen(FrameKind::kAck) + kFcsLen;
@@ -34,13 +34,13 @@ Result<Mpdu> ParseMpdu(std::span<const uint8_t> frame, FcsMode fcs) {
   }
   auto view = Ieee80211HeaderView::Check(unprotected);
   if (!view) return Unexpected(view.error());
-  auto header = Ieee80211Header::Parse(*view);
+  auto header = Ieee80211HeaderRepr::Parse(*view);
   if (!header) return Unexpected(header.error());
   const std::span<const uint8_t> body = view->Rest();
   if (header->kind != FrameKind::kData && !body.empty()) {
     return Unexpected(ParseError::kMalformed);
   }
-  return Mpdu{*header, body};
+  return MpduRepr{*header, body};
 }
 
 }  // namespace swarmnet::wire

@@ -126,7 +126,7 @@ class DcfMac {
   void OnAccessGranted();
   void SendRts();
   void SendData();
-  void TransmitMpdu(const wire::Ieee80211Header& h, const Packet* body, const WifiMode& mode);
+  void TransmitMpdu(const wire::Ieee80211HeaderRepr& h, const Packet* body, const WifiMode& mode);
   void OnResponseTimeout();
   // The awaited CTS or ACK did not come: count the timeout, retry or give up.
   void OnResponseMissing();
@@ -139,10 +139,10 @@ class DcfMac {
   void Finish(bool delivered);
   void OnRxOk(Packet psdu, const RxInfo& info);
   void OnRxError(const RxInfo& info);
-  void HandleFrame(const wire::Ieee80211Header& h, Packet body, const RxInfo& info);
-  void RespondAfterSifs(const wire::Ieee80211Header& h, const WifiMode& mode);
-  void UpdateNav(const wire::Ieee80211Header& h, Time rx_end);
-  bool IsDuplicate(const wire::Ieee80211Header& h);
+  void HandleFrame(const wire::Ieee80211HeaderRepr& h, Packet body, const RxInfo& info);
+  void RespondAfterSifs(const wire::Ieee80211HeaderRepr& h, const WifiMode& mode);
+  void UpdateNav(const wire::Ieee80211HeaderRepr& h, Time rx_end);
+  bool IsDuplicate(const wire::Ieee80211HeaderRepr& h);
   uint16_t DurationUs(Time t) const;
   const WifiMode& ResponseMode(const WifiMode& m) const;
   Time AckTimeout(const WifiMode& response_mode) const;

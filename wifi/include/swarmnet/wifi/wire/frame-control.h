@@ -67,7 +67,7 @@ struct FrameFlags {
 };
 
 // Frame Control decoded bit for bit; what views read and write.
-struct FrameControl {
+struct FrameControlRepr {
   uint8_t protocol_version = 0;  // 2 bits; 0 is the only revision (§9.2.4.1.2)
   uint8_t type = 0;              // 2 bits
   uint8_t subtype = 0;           // 4 bits
@@ -75,8 +75,8 @@ struct FrameControl {
   bool from_ds = false;
   FrameFlags flags;
 
-  static constexpr FrameControl Unpack(uint16_t raw) {
-    FrameControl fc;
+  static constexpr FrameControlRepr Unpack(uint16_t raw) {
+    FrameControlRepr fc;
     fc.protocol_version = static_cast<uint8_t>(raw & 0x3);
     fc.type = static_cast<uint8_t>((raw >> 2) & 0x3);
     fc.subtype = static_cast<uint8_t>((raw >> 4) & 0xF);
@@ -102,14 +102,14 @@ struct FrameControl {
     raw |= (flags.order ? 1u : 0u) << 15;
     return static_cast<uint16_t>(raw);
   }
-  static constexpr FrameControl For(FrameKind kind, FrameFlags flags = {}) {
-    FrameControl fc;
+  static constexpr FrameControlRepr For(FrameKind kind, FrameFlags flags = {}) {
+    FrameControlRepr fc;
     fc.type = static_cast<uint8_t>(TypeOf(kind));
     fc.subtype = SubtypeOf(kind);
     fc.flags = flags;
     return fc;
   }
-  friend constexpr bool operator==(const FrameControl&, const FrameControl&) = default;
+  friend constexpr bool operator==(const FrameControlRepr&, const FrameControlRepr&) = default;
 };
 
 }  // namespace swarmnet::wire

@@ -63,7 +63,7 @@ class BasicIeee80211HeaderView {
   // outside FrameKind (kUnsupported), fewer bytes than the header (kTruncated).
   static Result<BasicIeee80211HeaderView> Check(std::span<B> bytes) {
     if (bytes.size() < 2) return Unexpected(ParseError::kTruncated);
-    const FrameControl fc = FrameControl::Unpack(LoadLe16(bytes.data()));
+    const FrameControlRepr fc = FrameControlRepr::Unpack(LoadLe16(bytes.data()));
     if (fc.protocol_version != 0 || fc.to_ds || fc.from_ds) {
       return Unexpected(ParseError::kUnsupported);
     }
@@ -77,7 +77,7 @@ class BasicIeee80211HeaderView {
 
   FrameKind Kind() const { return kind_; }
   size_t HeaderLen() const { return swarmnet::wire::HeaderLen(kind_); }
-  FrameControl Fc() const { return FrameControl::Unpack(LoadLe16(bytes_.data())); }
+  FrameControlRepr Fc() const { return FrameControlRepr::Unpack(LoadLe16(bytes_.data())); }
   uint16_t DurationId() const { return LoadLe16(bytes_.data() + 2); }
   Mac48Address Addr1() const { return Mac48Address::FromBytes(bytes_.data() + 4); }
   Mac48Address Addr2() const {
@@ -98,12 +98,12 @@ class BasicIeee80211HeaderView {
 
   // In-place writers (mutable views only). They may not change the kind.
   void SetFlags(const FrameFlags& flags) requires(!std::is_const_v<B>) {
-    FrameControl fc = Fc();
+    FrameControlRepr fc = Fc();
     fc.flags = flags;
     StoreLe16(bytes_.data(), fc.Pack());
   }
   void SetRetry(bool retry) requires(!std::is_const_v<B>) {
-    FrameControl fc = Fc();
+    FrameControlRepr fc = Fc();
     fc.flags.retry = retry;
     StoreLe16(bytes_.data(), fc.Pack());
   }
@@ -137,7 +137,7 @@ using Ieee80211HeaderMutView = BasicIeee80211HeaderView<uint8_t>;
 // CTS/Ack; addr3 and sequence control of control frames) are ignored by Emit
 // and left at their defaults by Parse; build reprs with the factories below so
 // that Parse(Emit(h)) == h.
-struct Ieee80211Header {
+struct Ieee80211HeaderRepr {
   FrameKind kind = FrameKind::kData;
   FrameFlags flags;
   uint16_t duration_us = 0;      // NAV to set, µs, <= kMaxDurationUs
@@ -147,16 +147,17 @@ struct Ieee80211Header {
   uint16_t sequence_number = 0;  // data only, <= kMaxSequenceNumber
   uint8_t fragment_number = 0;   // data only, <= kMaxFragmentNumber
 
-  static Ieee80211Header Data(const Mac48Address& da, const Mac48Address& sa,
-                              const Mac48Address& bssid, uint16_t sequence_number,
-                              uint16_t duration_us = 0, FrameFlags flags = {});
-  static Ieee80211Header Rts(const Mac48Address& ra, const Mac48Address& ta, uint16_t duration_us);
-  static Ieee80211Header Cts(const Mac48Address& ra, uint16_t duration_us);
-  static Ieee80211Header Ack(const Mac48Address& ra, uint16_t duration_us);
+  static Ieee80211HeaderRepr Data(const Mac48Address& da, const Mac48Address& sa,
+                                  const Mac48Address& bssid, uint16_t sequence_number,
+                                  uint16_t duration_us = 0, FrameFlags flags = {});
+  static Ieee80211HeaderRepr Rts(const Mac48Address& ra, const Mac48Address& ta,
+                                 uint16_t duration_us);
+  static Ieee80211HeaderRepr Cts(const Mac48Address& ra, uint16_t duration_us);
+  static Ieee80211HeaderRepr Ack(const Mac48Address& ra, uint16_t duration_us);
 
   // Duration/ID values with bit 15 set (CFP, PS-Poll AID; Table 9-3) are
   // kUnsupported: an IBSS DCF never sends them.
-  static Result<Ieee80211Header> Parse(const Ieee80211HeaderView& view);
+  static Result<Ieee80211HeaderRepr> Parse(const Ieee80211HeaderView& view);
   constexpr size_t BufferLen() const { return HeaderLen(kind); }
   // Writes exactly BufferLen() octets at the start of `out`.
   void Emit(std::span<uint8_t> out) const;
@@ -168,7 +169,7 @@ struct Ieee80211Header {
                                  (fragment_number & kMaxFragmentNumber));
   }
 
-  friend bool operator==(const Ieee80211Header&, const Ieee80211Header&) = default;
+  friend bool operator==(const Ieee80211HeaderRepr&, const Ieee80211HeaderRepr&) = default;
 };
 
 }  // namespace swarmnet::wire
