@@ -4,15 +4,16 @@ include(GoogleTest)
 add_library(swarmnet_test_support STATIC support/alloc-counter.cc support/bianchi-model.cc)
 target_include_directories(swarmnet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-# One GoogleTest program per module: tests/<module>/*-test.cc.
-function(swarmnet_module_tests module target)
+# One GoogleTest program per module: tests/<module>/*-test.cc, linked to the
+# libraries given after the module's name.
+function(swarmnet_module_tests module)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*-test.cc)
   list(FILTER srcs EXCLUDE REGEX "sweep-mpi-test\\.cc$")  # its own main, under mpiexec
   if(NOT srcs)
     return()
   endif()
   add_executable(swarmnet-${module}-tests ${srcs})
-  target_link_libraries(swarmnet-${module}-tests PRIVATE ${target} swarmnet_test_support
+  target_link_libraries(swarmnet-${module}-tests PRIVATE ${ARGN} swarmnet_test_support
     GTest::gtest GTest::gtest_main)
   target_include_directories(swarmnet-${module}-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   swarmnet_warnings(swarmnet-${module}-tests)
@@ -21,11 +22,15 @@ function(swarmnet_module_tests module target)
 endfunction()
 
 swarmnet_module_tests(core swarmnet::core)
-foreach(module wifi routing mobility control swarm experiment)
+foreach(module wifi mobility control swarm experiment)
   if(TARGET swarmnet::${module})
     swarmnet_module_tests(${module} swarmnet::${module})
   endif()
 endforeach()
+# The routing library needs only core; its tests build their stacks on wifi devices.
+if(TARGET swarmnet::routing)
+  swarmnet_module_tests(routing swarmnet::routing swarmnet::wifi)
+endif()
 # The closed-loop controller tests build whole stacks with SwarmSimulation.
 target_link_libraries(swarmnet-swarm-tests PRIVATE swarmnet::experiment)
 # Tests may look at a module's internals (schema, MPI protocol).

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "config-check.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/wifi/wire/fcs.h"
 
@@ -12,9 +13,7 @@ namespace swarmnet {
 using namespace wire;  // frames, FCS and LLC/SNAP
 
 void DcfMacConfig::Validate() const {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("DcfMacConfig: " + what);
-  };
+  const ConfigCheck require("DcfMacConfig");
   require(short_retry_limit >= 1 && short_retry_limit <= 255, "short_retry_limit must be 1..255");
   require(long_retry_limit >= 1 && long_retry_limit <= 255, "long_retry_limit must be 1..255");
   require(queue_limit >= 1, "queue_limit must be >= 1 packet");
@@ -26,6 +25,12 @@ DcfChannelAccess::Params AccessParams(WifiStandard standard) {
   const MacTiming t = MacTimingFor(standard);
   return DcfChannelAccess::Params{t.slot, t.sifs, t.difs, t.eifs, t.cw_min, t.cw_max};
 }
+
+// The counter of each MacDropReason, in the enum's order.
+constexpr std::array<uint64_t DcfMac::Counters::*, 2> kDropCounter = {
+    &DcfMac::Counters::drop_queue_full,   // kQueueFull
+    &DcfMac::Counters::drop_retry_limit,  // kRetryLimit
+};
 }  // namespace
 
 DcfMac::DcfMac(Simulation& sim, WifiPhy& phy, std::unique_ptr<RateManager> rates, Mac48Address self,
@@ -67,13 +72,17 @@ Time DcfMac::AckTimeout(const WifiMode& response_mode) const {
 
 bool DcfMac::Enqueue(Packet msdu, Mac48Address dest) {
   if (queue_.size() >= config_.queue_limit) {
-    ++counters_.drop_queue_full;
-    drop(msdu, MacDropReason::kQueueFull);
+    Drop(msdu, MacDropReason::kQueueFull);
     return false;
   }
   queue_.emplace_back(std::move(msdu), dest);
   if (!current_) StartNext();
   return true;
+}
+
+void DcfMac::Drop(const Packet& msdu, MacDropReason why) {
+  ++(counters_.*kDropCounter[static_cast<size_t>(why)]);
+  drop(msdu, why);
 }
 
 void DcfMac::StartNext() {
@@ -101,7 +110,7 @@ void DcfMac::OnAccessGranted() {
   }
 }
 
-void DcfMac::TransmitMpdu(const Ieee80211Header& h, const Packet* body, const WifiMode& mode) {
+void DcfMac::TransmitMpdu(const Ieee80211HeaderRepr& h, const Packet* body, const WifiMode& mode) {
   Packet psdu = body != nullptr ? *body : Packet(0);
   h.Emit(psdu.Prepend(h.BufferLen()));
   psdu.Append(kFcsLen);
@@ -121,7 +130,7 @@ void DcfMac::SendRts() {
   const Time nav = sifs + PpduDuration(ctl, pre, kAckBytes) + sifs +
                    PpduDuration(data_mode, pre, data_bytes) + sifs +
                    PpduDuration(ctl, pre, kAckBytes);
-  const Ieee80211Header rts = Ieee80211Header::Rts(o.dest, self_, DurationUs(nav));
+  const Ieee80211HeaderRepr rts = Ieee80211HeaderRepr::Rts(o.dest, self_, DurationUs(nav));
   ++counters_.rts_tx;
   const Time rts_time = PpduDuration(ctl, pre, static_cast<uint32_t>(rts.BufferLen() + kFcsLen));
   const Time timeout = rts_time + AckTimeout(ctl);
@@ -142,8 +151,8 @@ void DcfMac::SendData() {
       group ? Time() : access_.GetParams().sifs + PpduDuration(ack_mode, pre, kAckBytes);
   FrameFlags flags;
   flags.retry = o.short_retries + o.long_retries > 0;
-  const Ieee80211Header h =
-      Ieee80211Header::Data(o.dest, self_, config_.bssid, o.seq, DurationUs(nav), flags);
+  const Ieee80211HeaderRepr h =
+      Ieee80211HeaderRepr::Data(o.dest, self_, config_.bssid, o.seq, DurationUs(nav), flags);
   ++counters_.data_tx;
   if (flags.retry) ++counters_.retries;
   const Time tx_time =
@@ -170,12 +179,16 @@ void DcfMac::OnResponseTimeout() {
     timeout_passed_rx_ = true;
     return;
   }
-  if (waiting_ == Waiting::kAck) {
-    ++counters_.ack_timeouts;
-  } else {
-    ++counters_.cts_timeouts;
-  }
+  OnResponseMissing();
+}
+
+void DcfMac::OnResponseMissing() {
+  ++(waiting_ == Waiting::kAck ? counters_.ack_timeouts : counters_.cts_timeouts);
   OnAttemptFailed();
+}
+
+void DcfMac::FailIfTimedOutDuringRx() {
+  if (waiting_ != Waiting::kNothing && timeout_passed_rx_) OnResponseMissing();
 }
 
 void DcfMac::OnAttemptFailed() {
@@ -188,9 +201,8 @@ void DcfMac::OnAttemptFailed() {
   uint32_t& count = long_frame ? o.long_retries : o.short_retries;
   const uint32_t limit = long_frame ? config_.long_retry_limit : config_.short_retry_limit;
   if (++count >= limit) {
-    ++counters_.drop_retry_limit;
     rates_->ReportFinalFailure(o.dest);
-    drop(o.msdu, MacDropReason::kRetryLimit);
+    Drop(o.msdu, MacDropReason::kRetryLimit);
     Finish(false);
     return;
   }
@@ -214,19 +226,10 @@ void DcfMac::Finish(bool delivered) {
 
 void DcfMac::OnRxError(const RxInfo&) {
   ++counters_.rx_errors;
-  if (waiting_ != Waiting::kNothing && timeout_passed_rx_) {
-    (waiting_ == Waiting::kAck ? counters_.ack_timeouts : counters_.cts_timeouts)++;
-    OnAttemptFailed();
-  }
+  FailIfTimedOutDuringRx();
 }
 
 void DcfMac::OnRxOk(Packet psdu, const RxInfo& info) {
-  auto fail_pending = [this] {
-    if (waiting_ != Waiting::kNothing && timeout_passed_rx_) {
-      (waiting_ == Waiting::kAck ? counters_.ack_timeouts : counters_.cts_timeouts)++;
-      OnAttemptFailed();
-    }
-  };
   // Every receiver of a transmission sees the same bytes: check once.
   bool fcs_ok;
   if (info.ppdu != nullptr && info.ppdu->fcs_ok >= 0) {
@@ -237,17 +240,17 @@ void DcfMac::OnRxOk(Packet psdu, const RxInfo& info) {
   }
   if (!fcs_ok) {
     ++counters_.rx_errors;
-    fail_pending();
+    FailIfTimedOutDuringRx();
     return;
   }
   auto view = Ieee80211HeaderView::Check(psdu.Bytes());
   if (!view) {
-    fail_pending();
+    FailIfTimedOutDuringRx();
     return;
   }
-  auto header = Ieee80211Header::Parse(*view);
+  auto header = Ieee80211HeaderRepr::Parse(*view);
   if (!header) {
-    fail_pending();
+    FailIfTimedOutDuringRx();
     return;
   }
   mpdu_rx(psdu, info);
@@ -257,10 +260,10 @@ void DcfMac::OnRxOk(Packet psdu, const RxInfo& info) {
   const bool was_waiting = waiting_ != Waiting::kNothing;
   HandleFrame(*header, std::move(body), info);
   // Anything other than the awaited response, after the timeout, fails it.
-  if (was_waiting && waiting_ != Waiting::kNothing && timeout_passed_rx_) fail_pending();
+  if (was_waiting) FailIfTimedOutDuringRx();
 }
 
-void DcfMac::HandleFrame(const Ieee80211Header& h, Packet body, const RxInfo& info) {
+void DcfMac::HandleFrame(const Ieee80211HeaderRepr& h, Packet body, const RxInfo& info) {
   const bool for_me = h.addr1 == self_;
   if (!for_me) UpdateNav(h, sim_.Now());
   switch (h.kind) {
@@ -292,7 +295,8 @@ void DcfMac::HandleFrame(const Ieee80211Header& h, Packet body, const RxInfo& in
         const WifiMode& mode = ResponseMode(*info.mode);
         const Time cts_time = PpduDuration(mode, phy_.Config().preamble, kAckBytes);
         const Time left = MicroSeconds(int64_t{h.duration_us}) - sifs - cts_time;
-        RespondAfterSifs(Ieee80211Header::Cts(h.addr2, DurationUs(std::max(left, Time()))), mode);
+        RespondAfterSifs(Ieee80211HeaderRepr::Cts(h.addr2, DurationUs(std::max(left, Time()))),
+                         mode);
         ++counters_.cts_tx;
       }
       return;
@@ -300,7 +304,7 @@ void DcfMac::HandleFrame(const Ieee80211Header& h, Packet body, const RxInfo& in
       break;
   }
   if (for_me) {
-    RespondAfterSifs(Ieee80211Header::Ack(h.addr2, 0), ResponseMode(*info.mode));
+    RespondAfterSifs(Ieee80211HeaderRepr::Ack(h.addr2, 0), ResponseMode(*info.mode));
     ++counters_.ack_tx;
     if (IsDuplicate(h)) {
       ++counters_.rx_duplicates;
@@ -316,7 +320,7 @@ void DcfMac::HandleFrame(const Ieee80211Header& h, Packet body, const RxInfo& in
   }
 }
 
-bool DcfMac::IsDuplicate(const Ieee80211Header& h) {
+bool DcfMac::IsDuplicate(const Ieee80211HeaderRepr& h) {
   // §10.3.2.11: a retransmission (Retry set) with the same <TA, sequence
   // control> as the last frame from that TA is a duplicate.
   const uint16_t sc = h.SequenceControl();
@@ -327,7 +331,7 @@ bool DcfMac::IsDuplicate(const Ieee80211Header& h) {
   return dup;
 }
 
-void DcfMac::RespondAfterSifs(const Ieee80211Header& h, const WifiMode& mode) {
+void DcfMac::RespondAfterSifs(const Ieee80211HeaderRepr& h, const WifiMode& mode) {
   // Responses go out SIFS after the frame, without carrier sense (§10.3.2.3.3).
   sim_.Schedule(access_.GetParams().sifs, [this, h, &mode] {
     if (phy_.State() == WifiPhyState::kTx || phy_.State() == WifiPhyState::kOff) return;
@@ -335,7 +339,7 @@ void DcfMac::RespondAfterSifs(const Ieee80211Header& h, const WifiMode& mode) {
   });
 }
 
-void DcfMac::UpdateNav(const Ieee80211Header& h, Time rx_end) {
+void DcfMac::UpdateNav(const Ieee80211HeaderRepr& h, Time rx_end) {
   if (h.duration_us == 0) return;
   const Time until = rx_end + MicroSeconds(int64_t{h.duration_us});
   if (until <= access_.NavEnd()) return;

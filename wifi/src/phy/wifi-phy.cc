@@ -3,48 +3,28 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "config-check.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/wifi/channel/wireless-channel.h"
+#include "swarmnet/wifi/ns2-wavelan.h"
 #include "swarmnet/wifi/phy/noise.h"
-#include "swarmnet/wifi/propagation/two-ray-ground-loss.h"
 
 namespace swarmnet {
 
-const char* ToString(WifiPhyState s) {
-  switch (s) {
-    case WifiPhyState::kIdle:
-      return "IDLE";
-    case WifiPhyState::kCcaBusy:
-      return "CCA_BUSY";
-    case WifiPhyState::kRx:
-      return "RX";
-    case WifiPhyState::kTx:
-      return "TX";
-    case WifiPhyState::kOff:
-      return "OFF";
-  }
-  return "?";
-}
-
-const char* ToString(RxDropReason r) {
-  switch (r) {
-    case RxDropReason::kBelowSensitivity:
-      return "below-sensitivity";
-    case RxDropReason::kSinr:
-      return "sinr";
-    case RxDropReason::kBusyRx:
-      return "busy-rx";
-    case RxDropReason::kBusyTx:
-      return "busy-tx";
-    case RxDropReason::kCaptured:
-      return "captured";
-    case RxDropReason::kAbortedByTx:
-      return "aborted-by-tx";
-    case RxDropReason::kOff:
-      return "off";
-  }
-  return "?";
-}
+namespace {
+using Counters = WifiPhy::Counters;
+// The counter of each RxDropReason, in the enum's order.
+constexpr std::array<uint64_t Counters::*, 7> kDropCounter = {
+    &Counters::drop_below_sensitivity,  // kBelowSensitivity
+    &Counters::drop_sinr,               // kSinr
+    &Counters::drop_busy_rx,            // kBusyRx
+    &Counters::drop_busy_tx,            // kBusyTx
+    &Counters::drop_captured,           // kCaptured
+    &Counters::drop_aborted_by_tx,      // kAbortedByTx
+    &Counters::drop_off,                // kOff
+};
+static_assert(kDropCounter.size() == EnumNames<RxDropReason>::kTable.size());
+}  // namespace
 
 WifiPhyConfig WifiPhyConfig::Ns2WaveLan() {
   WifiPhyConfig c;
@@ -70,9 +50,7 @@ double WifiPhyConfig::FrequencyHz() const {
 }
 
 void WifiPhyConfig::Validate() const {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("WifiPhyConfig: " + what);
-  };
+  const ConfigCheck require("WifiPhyConfig");
   require(std::isfinite(tx_power_dbm) && tx_power_dbm >= -50 && tx_power_dbm <= 50,
           "tx_power_dbm must be in [-50, 50] dBm");
   require(noise_figure_db >= 0 && noise_figure_db <= 30, "noise_figure_db must be in [0, 30] dB");
@@ -165,31 +143,9 @@ RxInfo WifiPhy::MakeRxInfo(const Ppdu& p, double power_w) const {
 }
 
 void WifiPhy::Drop(const Ppdu& p, RxDropReason why) {
-  switch (why) {
-    case RxDropReason::kBelowSensitivity:
-      ++counters_.drop_below_sensitivity;
-      break;
-    case RxDropReason::kSinr:
-      ++counters_.drop_sinr;
-      break;
-    case RxDropReason::kBusyRx:
-      ++counters_.drop_busy_rx;
-      break;
-    case RxDropReason::kBusyTx:
-      ++counters_.drop_busy_tx;
-      break;
-    case RxDropReason::kCaptured:
-      ++counters_.drop_captured;
-      break;
-    case RxDropReason::kAbortedByTx:
-      ++counters_.drop_aborted_by_tx;
-      break;
-    case RxDropReason::kOff:
-      ++counters_.drop_off;
-      break;
-  }
+  ++(counters_.*kDropCounter[static_cast<size_t>(why)]);
   SWARMNET_LOG(log_, kDebug) << "node " << node_id_ << " drops frame from " << p.tx_node << ": "
-                             << ToString(why);
+                             << EnumToString(why);
   rx_drop(p.psdu, why);
 }
 

@@ -7,6 +7,7 @@
 #include "swarmnet/core/inline-function.h"
 #include "swarmnet/core/mac48-address.h"
 #include "swarmnet/core/packet.h"
+#include "swarmnet/core/traced-callback.h"
 
 namespace swarmnet {
 
@@ -36,6 +37,14 @@ class NetDevice {
   // Queues `packet` (a network-layer datagram) for `dest`. Returns false if
   // the device dropped it at once (queue full, link down).
   virtual bool Send(Packet packet, Mac48Address dest, uint16_t ethertype) = 0;
+
+  // Link-layer transmit feedback: (next hop, the packet exactly as it was
+  // handed to Send -- no link-layer headers --, its EtherType, delivered).
+  // Fired once for each unicast packet Send accepted, when the link layer
+  // knows its fate: delivered = the next hop acknowledged it, false = given up
+  // after the retry limit. Not fired for broadcast or multicast packets, nor
+  // by devices that get no acknowledgements.
+  TracedCallback<Mac48Address, const Packet&, uint16_t, bool> tx_status;
 
   // Frames for this host, broadcast or multicast.
   void SetReceiveCallback(ReceiveCallback cb) { rx_ = std::move(cb); }

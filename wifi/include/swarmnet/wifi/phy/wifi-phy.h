@@ -19,10 +19,13 @@
 //   total energy is at or above cca_ed_threshold_dbm (energy detection).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "swarmnet/core/counter-fields.h"
+#include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/event-id.h"
 #include "swarmnet/core/inline-function.h"
 #include "swarmnet/core/log.h"
@@ -53,7 +56,7 @@ struct WifiPhyConfig {
 
   // ns-2's classic WaveLAN (Lucent 914 MHz, 2 Mbit/s) setup: 24.5 dBm, RXThresh
   // for a 250 m receive range and CSThresh for 550 m carrier sense with
-  // two-ray ground and 1.5 m antennas (values from two-ray-ground-loss.h).
+  // two-ray ground and 1.5 m antennas (values from ns2-wavelan.h).
   static WifiPhyConfig Ns2WaveLan();
 
   double FrequencyHz() const;
@@ -62,7 +65,17 @@ struct WifiPhyConfig {
 };
 
 enum class WifiPhyState : uint8_t { kIdle, kCcaBusy, kRx, kTx, kOff };
-const char* ToString(WifiPhyState s);
+
+template <>
+struct EnumNames<WifiPhyState> {
+  static constexpr std::array<EnumName<WifiPhyState>, 5> kTable{{
+      {WifiPhyState::kIdle, "IDLE"},
+      {WifiPhyState::kCcaBusy, "CCA_BUSY"},
+      {WifiPhyState::kRx, "RX"},
+      {WifiPhyState::kTx, "TX"},
+      {WifiPhyState::kOff, "OFF"},
+  }};
+};
 
 enum class RxDropReason : uint8_t {
   kBelowSensitivity,  // too weak to detect the preamble
@@ -73,7 +86,19 @@ enum class RxDropReason : uint8_t {
   kAbortedByTx,       // the device started transmitting during reception
   kOff,               // radio off
 };
-const char* ToString(RxDropReason r);
+
+template <>
+struct EnumNames<RxDropReason> {
+  static constexpr std::array<EnumName<RxDropReason>, 7> kTable{{
+      {RxDropReason::kBelowSensitivity, "below-sensitivity"},
+      {RxDropReason::kSinr, "sinr"},
+      {RxDropReason::kBusyRx, "busy-rx"},
+      {RxDropReason::kBusyTx, "busy-tx"},
+      {RxDropReason::kCaptured, "captured"},
+      {RxDropReason::kAbortedByTx, "aborted-by-tx"},
+      {RxDropReason::kOff, "off"},
+  }};
+};
 
 // What the receiver knew about a frame (passed to the MAC and traces).
 struct RxInfo {
@@ -139,15 +164,30 @@ class WifiPhy {
 
   struct Counters {
     uint64_t tx = 0, rx_ok = 0;
+    // The `rx_drop` trace, by RxDropReason.
     uint64_t drop_below_sensitivity = 0, drop_sinr = 0, drop_busy_rx = 0, drop_busy_tx = 0;
     uint64_t drop_captured = 0, drop_aborted_by_tx = 0, drop_off = 0;
-    uint64_t captures = 0;
+    uint64_t captures = 0;  // receptions taken over by a stronger frame
+
+    static constexpr std::array<CounterField<Counters>, 10> kFields{{
+        {"tx", &Counters::tx},
+        {"rx_ok", &Counters::rx_ok},
+        {"drop_below_sensitivity", &Counters::drop_below_sensitivity},
+        {"drop_sinr", &Counters::drop_sinr},
+        {"drop_busy_rx", &Counters::drop_busy_rx},
+        {"drop_busy_tx", &Counters::drop_busy_tx},
+        {"drop_captured", &Counters::drop_captured},
+        {"drop_aborted_by_tx", &Counters::drop_aborted_by_tx},
+        {"drop_off", &Counters::drop_off},
+        {"captures", &Counters::captures},
+    }};
   };
   const Counters& GetCounters() const { return counters_; }
 
  private:
   void EndTx();
   void EndReceive(uint64_t ppdu_id);
+  // Counts the drop and fires the `rx_drop` trace.
   void Drop(const Ppdu& p, RxDropReason why);
   void AbortReception(RxDropReason why);
   void BeginReceive(const PpduRef& ppdu, double power_w);
@@ -184,5 +224,7 @@ class WifiPhy {
   RxErrorCallback rx_error_cb_;
   Counters counters_;
 };
+
+static_assert(CountersCovered<WifiPhy::Counters>(), "WifiPhy::Counters::kFields misses a member");
 
 }  // namespace swarmnet
