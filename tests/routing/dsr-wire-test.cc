@@ -38,7 +38,7 @@ ParseError OptionError(const std::vector<uint8_t>& bytes) {
 }
 
 TEST(DsrOptionTest, RouteRequest) {
-  const DsrRouteRequest rreq{
+  const DsrRouteRequestRepr rreq{
       .identification = 0x1234, .target = Node(9), .addresses = {Node(1), Node(2)}};
   const std::vector<uint8_t> expected = {
       0x01, 0x0e,              // type 1, Opt Data Len 6 + 4*2 = 14
@@ -48,15 +48,15 @@ TEST(DsrOptionTest, RouteRequest) {
       0x0a, 0x00, 0x00, 0x02,  // Address[2]
   };
   EXPECT_EQ(EmitOption(rreq), expected);
-  EXPECT_EQ(ParseOption<DsrRouteRequest>(expected), rreq);
+  EXPECT_EQ(ParseOption<DsrRouteRequestRepr>(expected), rreq);
   // The source's own request lists no addresses yet.
-  const DsrRouteRequest first{.identification = 1, .target = Node(9)};
+  const DsrRouteRequestRepr first{.identification = 1, .target = Node(9)};
   EXPECT_EQ(EmitOption(first).size(), 8u);
-  EXPECT_EQ(ParseOption<DsrRouteRequest>(EmitOption(first)), first);
+  EXPECT_EQ(ParseOption<DsrRouteRequestRepr>(EmitOption(first)), first);
 }
 
 TEST(DsrOptionTest, RouteReply) {
-  const DsrRouteReply rrep{.last_hop_external = true, .addresses = {Node(1), Node(5), Node(9)}};
+  const DsrRouteReplyRepr rrep{.last_hop_external = true, .addresses = {Node(1), Node(5), Node(9)}};
   const std::vector<uint8_t> expected = {
       0x02, 0x0d,              // type 2, Opt Data Len 1 + 4*3 = 13
       0x80,                    // L = 1, Reserved 0
@@ -65,18 +65,18 @@ TEST(DsrOptionTest, RouteReply) {
       0x0a, 0x00, 0x00, 0x09,  // Address[3]
   };
   EXPECT_EQ(EmitOption(rrep), expected);
-  EXPECT_EQ(ParseOption<DsrRouteReply>(expected), rrep);
+  EXPECT_EQ(ParseOption<DsrRouteReplyRepr>(expected), rrep);
   auto reserved_set = expected;
   reserved_set[2] = 0x7F;  // reserved bits are ignored on receipt; L = 0
-  EXPECT_FALSE(ParseOption<DsrRouteReply>(reserved_set).last_hop_external);
+  EXPECT_FALSE(ParseOption<DsrRouteReplyRepr>(reserved_set).last_hop_external);
 }
 
 TEST(DsrOptionTest, RouteErrorNodeUnreachable) {
-  const DsrRouteError rerr{.error_type = DsrRouteError::kNodeUnreachable,
-                           .salvage = 3,
-                           .error_source = Node(5),
-                           .error_destination = Node(1),
-                           .unreachable_node = Node(7)};
+  const DsrRouteErrorRepr rerr{.error_type = DsrRouteErrorRepr::kNodeUnreachable,
+                               .salvage = 3,
+                               .error_source = Node(5),
+                               .error_destination = Node(1),
+                               .unreachable_node = Node(7)};
   const std::vector<uint8_t> expected = {
       0x03, 0x0e,              // type 3, Opt Data Len 10 + 4 = 14
       0x01,                    // Error Type NODE_UNREACHABLE
@@ -86,40 +86,40 @@ TEST(DsrOptionTest, RouteErrorNodeUnreachable) {
       0x0a, 0x00, 0x00, 0x07,  // Unreachable Node Address (§6.4.1)
   };
   EXPECT_EQ(EmitOption(rerr), expected);
-  EXPECT_EQ(ParseOption<DsrRouteError>(expected), rerr);
+  EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(expected), rerr);
 }
 
 TEST(DsrOptionTest, RouteErrorOtherTypes) {
-  const DsrRouteError unsupported{.error_type = DsrRouteError::kOptionNotSupported,
-                                  .error_source = Node(2),
-                                  .error_destination = Node(1),
-                                  .unsupported_option = 0x85};
+  const DsrRouteErrorRepr unsupported{.error_type = DsrRouteErrorRepr::kOptionNotSupported,
+                                      .error_source = Node(2),
+                                      .error_destination = Node(1),
+                                      .unsupported_option = 0x85};
   const auto bytes = EmitOption(unsupported);
   ASSERT_EQ(bytes.size(), 13u);
   EXPECT_EQ(bytes[1], 11);  // 10 + 1
   EXPECT_EQ(bytes[12], 0x85);
-  EXPECT_EQ(ParseOption<DsrRouteError>(bytes), unsupported);
+  EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(bytes), unsupported);
 
-  const DsrRouteError flow{.error_type = DsrRouteError::kFlowStateNotSupported,
-                           .error_source = Node(2),
-                           .error_destination = Node(1)};
+  const DsrRouteErrorRepr flow{.error_type = DsrRouteErrorRepr::kFlowStateNotSupported,
+                               .error_source = Node(2),
+                               .error_destination = Node(1)};
   EXPECT_EQ(EmitOption(flow).size(), 12u);
-  EXPECT_EQ(ParseOption<DsrRouteError>(EmitOption(flow)), flow);
+  EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(EmitOption(flow)), flow);
 
   // Unknown error types (e.g. §7.3.1 UNKNOWN_FLOW = 129) keep their bytes.
-  const DsrRouteError unknown{.error_type = 129,
-                              .error_source = Node(2),
-                              .error_destination = Node(1),
-                              .other_type_specific = {10, 0, 0, 9, 0x00, 0x2a}};
-  EXPECT_EQ(ParseOption<DsrRouteError>(EmitOption(unknown)), unknown);
+  const DsrRouteErrorRepr unknown{.error_type = 129,
+                                  .error_source = Node(2),
+                                  .error_destination = Node(1),
+                                  .other_type_specific = {10, 0, 0, 9, 0x00, 0x2a}};
+  EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(EmitOption(unknown)), unknown);
 }
 
 TEST(DsrOptionTest, AckRequestAndAck) {
-  const DsrAckRequest req{.identification = 0xabcd};
+  const DsrAckRequestRepr req{.identification = 0xabcd};
   EXPECT_EQ(EmitOption(req), (std::vector<uint8_t>{0xa0, 0x02, 0xab, 0xcd}));  // type 160
-  EXPECT_EQ(ParseOption<DsrAckRequest>(EmitOption(req)), req);
+  EXPECT_EQ(ParseOption<DsrAckRequestRepr>(EmitOption(req)), req);
 
-  const DsrAck ack{.identification = 7, .ack_source = Node(2), .ack_destination = Node(1)};
+  const DsrAckRepr ack{.identification = 7, .ack_source = Node(2), .ack_destination = Node(1)};
   const std::vector<uint8_t> expected = {
       0x20, 0x0a,              // type 32, Opt Data Len 10
       0x00, 0x07,              // Identification
@@ -127,15 +127,15 @@ TEST(DsrOptionTest, AckRequestAndAck) {
       0x0a, 0x00, 0x00, 0x01,  // ACK Destination Address
   };
   EXPECT_EQ(EmitOption(ack), expected);
-  EXPECT_EQ(ParseOption<DsrAck>(expected), ack);
+  EXPECT_EQ(ParseOption<DsrAckRepr>(expected), ack);
 }
 
 TEST(DsrOptionTest, SourceRoute) {
-  const DsrSourceRoute sr{.first_hop_external = false,
-                          .last_hop_external = true,
-                          .salvage = 5,
-                          .segments_left = 2,
-                          .addresses = {Node(2), Node(3), Node(4)}};
+  const DsrSourceRouteRepr sr{.first_hop_external = false,
+                              .last_hop_external = true,
+                              .salvage = 5,
+                              .segments_left = 2,
+                              .addresses = {Node(2), Node(3), Node(4)}};
   const std::vector<uint8_t> expected = {
       0x60, 0x0e,  // type 96, Opt Data Len 2 + 4*3 = 14
       // F=0 L=1 Reservd=0000 Salvage=0101 Segs Left=000010:
@@ -145,10 +145,10 @@ TEST(DsrOptionTest, SourceRoute) {
       0x0a, 0x00, 0x00, 0x04,              // Address[3]
   };
   EXPECT_EQ(EmitOption(sr), expected);
-  EXPECT_EQ(ParseOption<DsrSourceRoute>(expected), sr);
+  EXPECT_EQ(ParseOption<DsrSourceRouteRepr>(expected), sr);
 
   // Each field alone, to catch a shifted mask.
-  auto bits = [](const DsrSourceRoute& s) {
+  auto bits = [](const DsrSourceRouteRepr& s) {
     const auto b = EmitOption(s);
     return static_cast<uint16_t>((b[2] << 8) | b[3]);
   };
@@ -157,14 +157,14 @@ TEST(DsrOptionTest, SourceRoute) {
   EXPECT_EQ(bits({.salvage = 15}), 0x03C0);
   std::vector<Ipv4Address> many(63, Node(1));
   EXPECT_EQ(bits({.segments_left = 63, .addresses = many}), 0x003F);
-  EXPECT_EQ(EmitOption(DsrSourceRoute{.addresses = many})[1], 254);
+  EXPECT_EQ(EmitOption(DsrSourceRouteRepr{.addresses = many})[1], 254);
 }
 
 TEST(DsrOptionTest, Padding) {
-  EXPECT_EQ(EmitOption(DsrPad1{}), (std::vector<uint8_t>{224}));
-  EXPECT_EQ(EmitOption(DsrPadN{.data_len = 3}), (std::vector<uint8_t>{0, 3, 0, 0, 0}));
-  EXPECT_EQ(ParseOption<DsrPadN>({0, 2, 0, 0}).data_len, 2);
-  EXPECT_EQ(ParseOption<DsrPadN>({0, 0}).data_len, 0);
+  EXPECT_EQ(EmitOption(DsrPad1Repr{}), (std::vector<uint8_t>{224}));
+  EXPECT_EQ(EmitOption(DsrPadNRepr{.data_len = 3}), (std::vector<uint8_t>{0, 3, 0, 0, 0}));
+  EXPECT_EQ(ParseOption<DsrPadNRepr>({0, 2, 0, 0}).data_len, 2);
+  EXPECT_EQ(ParseOption<DsrPadNRepr>({0, 0}).data_len, 0);
 }
 
 TEST(DsrOptionTest, UnknownOptionActionsFollowRfc4728Section6_1) {
@@ -187,12 +187,12 @@ TEST(DsrOptionTest, UnknownOptionActionsFollowRfc4728Section6_1) {
   EXPECT_TRUE(UnknownOptionWantsRouteError(dsr_option_type::kTimeout));
 
   // The flow-state Timeout option (§7.2.1) is not implemented: kept verbatim.
-  auto timeout = ParseOption<DsrUnknownOption>({128, 2, 0x01, 0x2c});
+  auto timeout = ParseOption<DsrUnknownOptionRepr>({128, 2, 0x01, 0x2c});
   EXPECT_EQ(timeout.type, 128);
   EXPECT_EQ(timeout.data, (std::vector<uint8_t>{0x01, 0x2c}));
   EXPECT_EQ(timeout.Action(), DsrUnknownOptionAction::kIgnore);
   EXPECT_EQ(EmitOption(timeout), (std::vector<uint8_t>{128, 2, 0x01, 0x2c}));
-  auto marked = ParseOption<DsrUnknownOption>({0x45, 1, 0x00});
+  auto marked = ParseOption<DsrUnknownOptionRepr>({0x45, 1, 0x00});
   marked.Mark();
   EXPECT_EQ(EmitOption(marked), (std::vector<uint8_t>{0x45, 1, 0x80}));
 }
@@ -218,9 +218,10 @@ TEST(DsrOptionTest, MalformedOptions) {
 // ---- The DSR Options header ----
 
 TEST(DsrHeaderTest, EmitIsByteExact) {
-  const DsrHeaderRepr h{.next_header = 17,
-                        .options = {DsrAckRequest{.identification = 0x0102},
-                                    DsrSourceRoute{.segments_left = 1, .addresses = {Node(2)}}}};
+  const DsrHeaderRepr h{
+      .next_header = 17,
+      .options = {DsrAckRequestRepr{.identification = 0x0102},
+                  DsrSourceRouteRepr{.segments_left = 1, .addresses = {Node(2)}}}};
   const std::vector<uint8_t> expected = {
       0x11, 0x00, 0x00, 0x0c,  // Next Header UDP, F = 0, Payload Length 12
       0xa0, 0x02, 0x01, 0x02,  // Ack Request
@@ -237,11 +238,11 @@ TEST(DsrHeaderTest, ParseIterateAndRoundTrip) {
   const DsrHeaderRepr h{
       .next_header = kDsrNoNextHeader,
       .options = {
-          DsrRouteRequest{.identification = 9, .target = Node(4), .addresses = {Node(1)}},
-          DsrPad1{}, DsrPadN{.data_len = 1},
-          DsrRouteError{
+          DsrRouteRequestRepr{.identification = 9, .target = Node(4), .addresses = {Node(1)}},
+          DsrPad1Repr{}, DsrPadNRepr{.data_len = 1},
+          DsrRouteErrorRepr{
               .error_source = Node(3), .error_destination = Node(1), .unreachable_node = Node(4)},
-          DsrUnknownOption{.type = 0x85, .data = {1, 2, 3}}}};
+          DsrUnknownOptionRepr{.type = 0x85, .data = {1, 2, 3}}}};
   std::vector<uint8_t> bytes(h.BufferLen() + 3);
   h.Emit(bytes);
   bytes[h.BufferLen()] = 0xAA;  // payload after the header
@@ -258,9 +259,9 @@ TEST(DsrHeaderTest, ParseIterateAndRoundTrip) {
   auto back = DsrHeaderRepr::Parse(*v);
   ASSERT_TRUE(back);
   EXPECT_EQ(*back, h);
-  ASSERT_NE(back->Find<DsrRouteError>(), nullptr);
-  EXPECT_EQ(back->Find<DsrRouteError>()->unreachable_node, Node(4));
-  EXPECT_EQ(back->Find<DsrAck>(), nullptr);
+  ASSERT_NE(back->Find<DsrRouteErrorRepr>(), nullptr);
+  EXPECT_EQ(back->Find<DsrRouteErrorRepr>()->unreachable_node, Node(4));
+  EXPECT_EQ(back->Find<DsrAckRepr>(), nullptr);
 }
 
 TEST(DsrHeaderTest, EmptyOptionsAndCheckErrors) {

@@ -100,23 +100,25 @@ TEST(RoutingPcapTsharkTest, TsharkDecodesOurBytes) {
   if (!std::filesystem::exists(kTshark)) GTEST_SKIP() << "tshark not installed";
 
   const DsrHeaderRepr rreq{
-      .options = {
-          DsrRouteRequest{.identification = 0x0101, .target = Node(4), .addresses = {Node(2)}}}};
-  const DsrHeaderRepr rrep{.options = {DsrRouteReply{.addresses = {Node(2), Node(3), Node(4)}}}};
-  const DsrHeaderRepr rerr{.options = {DsrRouteError{.error_type = DsrRouteError::kNodeUnreachable,
-                                                     .salvage = 1,
-                                                     .error_source = Node(2),
-                                                     .error_destination = Node(1),
-                                                     .unreachable_node = Node(3)}}};
+      .options = {DsrRouteRequestRepr{
+          .identification = 0x0101, .target = Node(4), .addresses = {Node(2)}}}};
+  const DsrHeaderRepr rrep{
+      .options = {DsrRouteReplyRepr{.addresses = {Node(2), Node(3), Node(4)}}}};
+  const DsrHeaderRepr rerr{
+      .options = {DsrRouteErrorRepr{.error_type = DsrRouteErrorRepr::kNodeUnreachable,
+                                    .salvage = 1,
+                                    .error_source = Node(2),
+                                    .error_destination = Node(1),
+                                    .unreachable_node = Node(3)}}};
   const DsrHeaderRepr data{
       .next_header = ip_protocol::kUdp,
       .options = {
-          DsrAckRequest{.identification = 0x0033},
-          DsrSourceRoute{.salvage = 2, .segments_left = 2, .addresses = {Node(2), Node(3)}}}};
+          DsrAckRequestRepr{.identification = 0x0033},
+          DsrSourceRouteRepr{.salvage = 2, .segments_left = 2, .addresses = {Node(2), Node(3)}}}};
   const DsrHeaderRepr ack{
       .options = {
-          DsrAck{.identification = 0x0033, .ack_source = Node(2), .ack_destination = Node(1)},
-          DsrPad1{}, DsrPadN{.data_len = 1}}};
+          DsrAckRepr{.identification = 0x0033, .ack_source = Node(2), .ack_destination = Node(1)},
+          DsrPad1Repr{}, DsrPadNRepr{.data_len = 1}}};
 
   const std::vector<std::vector<uint8_t>> packets = {
       Packet(Node(1), Node(4), nullptr, "hello swarm", true),       // 1 UDP

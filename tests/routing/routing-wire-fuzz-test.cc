@@ -108,12 +108,12 @@ std::vector<std::vector<uint8_t>> Seeds() {
   const DsrHeaderRepr dsr{
       .next_header = ip_protocol::kUdp,
       .options = {
-          DsrRouteRequest{.identification = 1, .target = n3, .addresses = {n1, n2}},
-          DsrRouteReply{.addresses = {n1, n2, n3}},
-          DsrRouteError{.error_source = n2, .error_destination = n1, .unreachable_node = n3},
-          DsrPad1{}, DsrAckRequest{.identification = 2},
-          DsrAck{.identification = 2, .ack_source = n2, .ack_destination = n1},
-          DsrSourceRoute{.segments_left = 1, .addresses = {n2}}, DsrPadN{.data_len = 2}}};
+          DsrRouteRequestRepr{.identification = 1, .target = n3, .addresses = {n1, n2}},
+          DsrRouteReplyRepr{.addresses = {n1, n2, n3}},
+          DsrRouteErrorRepr{.error_source = n2, .error_destination = n1, .unreachable_node = n3},
+          DsrPad1Repr{}, DsrAckRequestRepr{.identification = 2},
+          DsrAckRepr{.identification = 2, .ack_source = n2, .ack_destination = n1},
+          DsrSourceRouteRepr{.segments_left = 1, .addresses = {n2}}, DsrPadNRepr{.data_len = 2}}};
   const UdpRepr udp{.src_port = 9, .dst_port = 9, .payload_len = 4};
   const Ipv4Repr ip{.src = kSrc,
                     .dst = kDst,

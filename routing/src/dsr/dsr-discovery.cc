@@ -26,7 +26,7 @@ void DsrRouting::StartDiscovery(Ipv4Address target) {
 
 void DsrRouting::SendRequest(Ipv4Address target) {
   const uint8_t hop_limit = requests_->NextHopLimit(target);
-  wire::DsrRouteRequest rreq;
+  wire::DsrRouteRequestRepr rreq;
   rreq.identification = requests_->NextIdentification();
   rreq.target = target;
   wire::DsrHeaderRepr header;
@@ -72,7 +72,7 @@ void DsrRouting::OnDiscoveryTimer(Ipv4Address target) {
 }
 
 // §8.2.2 Processing a Received Route Request Option.
-void DsrRouting::OnRouteRequest(const wire::DsrRouteRequest& rreq,
+void DsrRouting::OnRouteRequest(const wire::DsrRouteRequestRepr& rreq,
                                 const wire::DsrHeaderRepr& header, const wire::Ipv4Repr& ip) {
   ++counters_.requests_received;
   const Ipv4Address initiator = ip.src;
@@ -115,10 +115,10 @@ void DsrRouting::OnRouteRequest(const wire::DsrRouteRequest& rreq,
   }
   // Propagate if the hop limit allows (the non-propagating Request has TTL 1).
   if (ip.ttl <= 1) return;
-  if (rreq.addresses.size() >= wire::DsrRouteRequest::kMaxAddresses) return;
+  if (rreq.addresses.size() >= wire::DsrRouteRequestRepr::kMaxAddresses) return;
   wire::DsrHeaderRepr fwd = header;
   // Piggybacked Route Errors travel on with the Request (§8.3.5).
-  wire::DsrRouteRequest* r = fwd.Find<wire::DsrRouteRequest>();
+  wire::DsrRouteRequestRepr* r = fwd.Find<wire::DsrRouteRequestRepr>();
   r->addresses.push_back(self_);
   wire::Ipv4Repr out = ip;
   out.ttl = static_cast<uint8_t>(ip.ttl - 1);
@@ -134,17 +134,17 @@ void DsrRouting::RebroadcastRequest(wire::DsrHeaderRepr header, wire::Ipv4Repr i
 // Sends a Route Reply carrying `route_to_return` ([initiator, ..., target])
 // to its initiator along `path_back` ([self, ..., initiator]).
 void DsrRouting::SendReply(const DsrRoute& route_to_return, const DsrRoute& path_back) {
-  wire::DsrRouteReply rrep;
+  wire::DsrRouteReplyRepr rrep;
   // §6.3: the route starts at the IP destination (the initiator), which is
   // not listed; Address[n] is the target.
   rrep.addresses.assign(route_to_return.begin() + 1, route_to_return.end());
-  if (rrep.addresses.size() > wire::DsrRouteReply::kMaxAddresses) return;
+  if (rrep.addresses.size() > wire::DsrRouteReplyRepr::kMaxAddresses) return;
   wire::Ipv4Repr ip = NewHeader(path_back.back(), Ipv4::kDefaultTtl);
   SendAlongRoute(path_back, {rrep}, wire::kDsrNoNextHeader, Packet(), ip);
 }
 
 // A Route Reply addressed to us: the discovery we started is answered.
-void DsrRouting::OnRouteReply(const wire::DsrRouteReply& rrep, const wire::Ipv4Repr& ip) {
+void DsrRouting::OnRouteReply(const wire::DsrRouteReplyRepr& rrep, const wire::Ipv4Repr& ip) {
   ++counters_.replies_received;
   DsrRoute route;
   route.reserve(rrep.addresses.size() + 1);

@@ -32,7 +32,7 @@ bool DsrRouting::Forward(Packet datagram, const wire::Ipv4Repr& ip) {
     }
     sr_offset += o.Size();
   }
-  wire::DsrSourceRoute* sr = header->Find<wire::DsrSourceRoute>();
+  wire::DsrSourceRouteRepr* sr = header->Find<wire::DsrSourceRouteRepr>();
   if (!found || sr == nullptr || sr->segments_left == 0) {
     Drop(datagram, DsrDropReason::kNotOnRoute);
     return false;
@@ -78,10 +78,10 @@ void DsrRouting::LearnAlong(const DsrRoute& r, size_t at) {
 
 void DsrRouting::ProcessControlOptions(const wire::DsrHeaderRepr& header, const wire::Ipv4Repr& ip,
                                        bool final_destination) {
-  for (const wire::DsrOption& o : header.options) {
-    if (const auto* rerr = std::get_if<wire::DsrRouteError>(&o)) {
+  for (const wire::DsrOptionRepr& o : header.options) {
+    if (const auto* rerr = std::get_if<wire::DsrRouteErrorRepr>(&o)) {
       OnRouteError(*rerr, ip);
-    } else if (const auto* rrep = std::get_if<wire::DsrRouteReply>(&o)) {
+    } else if (const auto* rrep = std::get_if<wire::DsrRouteReplyRepr>(&o)) {
       if (final_destination && ip.dst == self_) {
         OnRouteReply(*rrep, ip);
       } else {

@@ -22,7 +22,7 @@ void DsrRouting::OnLinkFailure(const Packet& datagram) {
   if (!header) return;
 
   // Who we sent it to: the next node after us on its route.
-  const wire::DsrSourceRoute* sr = header->Find<wire::DsrSourceRoute>();
+  const wire::DsrSourceRouteRepr* sr = header->Find<wire::DsrSourceRouteRepr>();
   const DsrRoute r = sr != nullptr ? FullRoute(ip->src, ip->dst, *sr) : DsrRoute{ip->src, ip->dst};
   const auto at = IndexOf(r, self_);
   if (!at || *at + 1 >= r.size()) return;
@@ -42,7 +42,7 @@ void DsrRouting::OnLinkFailure(const Packet& datagram) {
     // Tell others on our next Request, and send the packet again over
     // another route, or buffer it and rediscover (§8.3.3's "retransmit").
     if (config_.gratuitous_errors) {
-      wire::DsrRouteError e;
+      wire::DsrRouteErrorRepr e;
       e.error_source = self_;
       e.error_destination = self_;
       e.unreachable_node = next;
@@ -62,7 +62,7 @@ void DsrRouting::OnLinkFailure(const Packet& datagram) {
 
   // A relay (or a salvager). A Route Error whose own delivery fails is not
   // reported again: that could loop (§8.3.4 sends errors about data only).
-  if (header->Find<wire::DsrRouteError>() != nullptr && !data) {
+  if (header->Find<wire::DsrRouteErrorRepr>() != nullptr && !data) {
     return Drop(datagram, DsrDropReason::kLinkFailure);
   }
   // §8.3.4: report to the IP source over the reverse of the route we know
@@ -79,8 +79,8 @@ void DsrRouting::OnLinkFailure(const Packet& datagram) {
 
 void DsrRouting::SendRouteError(Ipv4Address unreachable, Ipv4Address to, uint8_t salvage,
                                 const DsrRoute* known_back) {
-  wire::DsrRouteError rerr;
-  rerr.error_type = wire::DsrRouteError::kNodeUnreachable;
+  wire::DsrRouteErrorRepr rerr;
+  rerr.error_type = wire::DsrRouteErrorRepr::kNodeUnreachable;
   rerr.salvage = salvage;
   rerr.error_source = self_;
   rerr.error_destination = to;
@@ -101,15 +101,15 @@ void DsrRouting::SendRouteError(Ipv4Address unreachable, Ipv4Address to, uint8_t
 // §8.3.4: resend a data packet from here over another cached route, marking
 // it salvaged (Salvage + 1, bounded by MAX_SALVAGE_COUNT).
 bool DsrRouting::Salvage(const wire::Ipv4Repr& ip, wire::DsrHeaderRepr header, Packet inner) {
-  const wire::DsrSourceRoute* sr = header.Find<wire::DsrSourceRoute>();
+  const wire::DsrSourceRouteRepr* sr = header.Find<wire::DsrSourceRouteRepr>();
   const uint8_t salvage = sr != nullptr ? sr->salvage : 0;
   if (salvage >= config_.max_salvage_count) return false;
   auto route = cache_->Lookup(ip.dst, sim_->Now());
   if (!route) return false;
   // Keep every option but the old Source Route (SendAlongRoute adds the new).
-  std::vector<wire::DsrOption> keep;
+  std::vector<wire::DsrOptionRepr> keep;
   for (auto& o : header.options) {
-    if (!std::holds_alternative<wire::DsrSourceRoute>(o)) keep.push_back(std::move(o));
+    if (!std::holds_alternative<wire::DsrSourceRouteRepr>(o)) keep.push_back(std::move(o));
   }
   ++counters_.salvaged;
   wire::Ipv4Repr out = ip;
@@ -119,8 +119,8 @@ bool DsrRouting::Salvage(const wire::Ipv4Repr& ip, wire::DsrHeaderRepr header, P
 }
 
 // A Route Error that reached us (as destination, relay or listener).
-void DsrRouting::OnRouteError(const wire::DsrRouteError& rerr, const wire::Ipv4Repr& ip) {
-  if (rerr.error_type != wire::DsrRouteError::kNodeUnreachable) return;
+void DsrRouting::OnRouteError(const wire::DsrRouteErrorRepr& rerr, const wire::Ipv4Repr& ip) {
+  if (rerr.error_type != wire::DsrRouteErrorRepr::kNodeUnreachable) return;
   ++counters_.errors_received;
   route_error(rerr.error_source, rerr.unreachable_node);
   cache_->RemoveLink(rerr.error_source, rerr.unreachable_node, sim_->Now());

@@ -20,12 +20,12 @@ void DsrRouting::OnPromiscuous(Packet datagram) {
   auto header = wire::DsrHeaderRepr::Parse(*view);
   if (!header) return;
 
-  for (const wire::DsrOption& o : header->options) {
-    if (const auto* rerr = std::get_if<wire::DsrRouteError>(&o)) OnRouteError(*rerr, *ip);
+  for (const wire::DsrOptionRepr& o : header->options) {
+    if (const auto* rerr = std::get_if<wire::DsrRouteErrorRepr>(&o)) OnRouteError(*rerr, *ip);
   }
   DsrRoute r;
   size_t receiver = 1;
-  if (const auto* sr = header->Find<wire::DsrSourceRoute>()) {
+  if (const auto* sr = header->Find<wire::DsrSourceRouteRepr>()) {
     r = FullRoute(ip->src, ip->dst, *sr);
     receiver = ReceiverIndex(*sr);
   } else {
@@ -35,8 +35,8 @@ void DsrRouting::OnPromiscuous(Packet datagram) {
   const size_t transmitter = receiver - 1;
   const auto self_at = IndexOf(r, self_);
   if (self_at && *self_at > receiver && config_.gratuitous_replies &&
-      (header->Find<wire::DsrSourceRoute>() == nullptr ||
-       header->Find<wire::DsrSourceRoute>()->salvage == 0)) {
+      (header->Find<wire::DsrSourceRouteRepr>() == nullptr ||
+       header->Find<wire::DsrSourceRouteRepr>()->salvage == 0)) {
     MaybeGratuitousReply(r, transmitter, *self_at);
   }
   if (self_at) return;  // routes through ourselves teach nothing a cache may hold

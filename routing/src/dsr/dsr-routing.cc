@@ -135,7 +135,7 @@ Packet DsrRouting::Encapsulate(const wire::DsrHeaderRepr& header, Packet inner) 
   return inner;
 }
 
-bool DsrRouting::SendAlongRoute(const DsrRoute& route, std::vector<wire::DsrOption> options,
+bool DsrRouting::SendAlongRoute(const DsrRoute& route, std::vector<wire::DsrOptionRepr> options,
                                 uint8_t next_header, Packet inner, wire::Ipv4Repr ip,
                                 uint8_t salvage) {
   wire::DsrHeaderRepr header;
@@ -188,15 +188,15 @@ void DsrRouting::OnLocalDsr(Packet payload, const wire::Ipv4Repr& ip, NetDevice&
   if (ip.src == self_) return;  // our own broadcast echoed back: ignore
 
   // A source-routed packet for us: learn its route back (§8.1.4 last hop).
-  if (const auto* sr = header->Find<wire::DsrSourceRoute>()) {
+  if (const auto* sr = header->Find<wire::DsrSourceRouteRepr>()) {
     if (sr->segments_left != 0) return Drop(payload, DsrDropReason::kNotOnRoute);
     const DsrRoute r = FullRoute(ip.src, ip.dst, *sr);
     LearnAlong(r, r.size() - 1);
-  } else if (header->Find<wire::DsrRouteRequest>() == nullptr && !ip.dst.IsBroadcast()) {
+  } else if (header->Find<wire::DsrRouteRequestRepr>() == nullptr && !ip.dst.IsBroadcast()) {
     Learn({self_, ip.src});  // one hop: the sender is our neighbour
   }
   ProcessControlOptions(*header, ip, /*final_destination=*/true);
-  if (const auto* rreq = header->Find<wire::DsrRouteRequest>()) {
+  if (const auto* rreq = header->Find<wire::DsrRouteRequestRepr>()) {
     OnRouteRequest(*rreq, *header, ip);
   }
   if (header->next_header != wire::kDsrNoNextHeader) {

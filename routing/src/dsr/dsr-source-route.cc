@@ -4,7 +4,7 @@
 
 namespace swarmnet {
 
-DsrRoute FullRoute(Ipv4Address ip_src, Ipv4Address ip_dst, const wire::DsrSourceRoute& sr) {
+DsrRoute FullRoute(Ipv4Address ip_src, Ipv4Address ip_dst, const wire::DsrSourceRouteRepr& sr) {
   DsrRoute r;
   r.reserve(sr.addresses.size() + 2);
   if (sr.salvage == 0) r.push_back(ip_src);
@@ -13,14 +13,14 @@ DsrRoute FullRoute(Ipv4Address ip_src, Ipv4Address ip_dst, const wire::DsrSource
   return r;
 }
 
-size_t ReceiverIndex(const wire::DsrSourceRoute& sr) {
+size_t ReceiverIndex(const wire::DsrSourceRouteRepr& sr) {
   const size_t n = sr.addresses.size();
   // Parse guarantees segments_left <= n.
   return sr.salvage == 0 ? n - sr.segments_left + 1 : n - sr.segments_left;
 }
 
-wire::DsrSourceRoute MakeSourceRoute(const DsrRoute& route, uint8_t salvage) {
-  wire::DsrSourceRoute sr;
+wire::DsrSourceRouteRepr MakeSourceRoute(const DsrRoute& route, uint8_t salvage) {
+  wire::DsrSourceRouteRepr sr;
   sr.salvage = salvage;
   if (salvage == 0) {
     sr.addresses.assign(route.begin() + 1, route.end() - 1);

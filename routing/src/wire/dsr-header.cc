@@ -60,7 +60,7 @@ Result<DsrHeaderRepr> DsrHeaderRepr::Parse(const DsrHeaderView& view) {
 
 size_t DsrHeaderRepr::BufferLen() const {
   size_t len = DsrHeaderView::kFixedLen;
-  for (const DsrOption& o : options) len += DsrOptionBufferLen(o);
+  for (const DsrOptionRepr& o : options) len += DsrOptionBufferLen(o);
   return len;
 }
 
@@ -72,7 +72,7 @@ void DsrHeaderRepr::Emit(std::span<uint8_t> out) const {
   out[1] = flow_state ? 0x80 : 0x00;  // Reserved bits zero
   StoreBe16(out.data() + 2, static_cast<uint16_t>(len - DsrHeaderView::kFixedLen));
   size_t offset = DsrHeaderView::kFixedLen;
-  for (const DsrOption& o : options) {
+  for (const DsrOptionRepr& o : options) {
     EmitDsrOption(o, out.subspan(offset));
     offset += DsrOptionBufferLen(o);
   }

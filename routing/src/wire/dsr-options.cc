@@ -42,30 +42,30 @@ Result<DsrOptionView> DsrOptionView::Check(std::span<const uint8_t> bytes) {
   return DsrOptionView(bytes.first(len));
 }
 
-void DsrPad1::Emit(std::span<uint8_t> out) const {
+void DsrPad1Repr::Emit(std::span<uint8_t> out) const {
   assert(!out.empty());
   out[0] = dsr_option_type::kPad1;
 }
 
-void DsrPadN::Emit(std::span<uint8_t> out) const {
+void DsrPadNRepr::Emit(std::span<uint8_t> out) const {
   uint8_t* p = EmitTl(out, dsr_option_type::kPadN, data_len);
   std::memset(p, 0, data_len);
 }
 
 // ---- Route Request (§6.2) ----
 
-Result<DsrRouteRequest> DsrRouteRequest::Parse(const DsrOptionView& view) {
+Result<DsrRouteRequestRepr> DsrRouteRequestRepr::Parse(const DsrOptionView& view) {
   const size_t n = view.DataLen();
   if (n < 6 || (n - 6) % 4 != 0) return Unexpected{ParseError::kMalformed};
   const auto d = view.Data();
-  DsrRouteRequest r;
+  DsrRouteRequestRepr r;
   r.identification = LoadBe16(d.data());
   r.target = Ipv4Address::FromBytes(d.data() + 2);
   r.addresses = ReadAddresses(d.subspan(6));
   return r;
 }
 
-void DsrRouteRequest::Emit(std::span<uint8_t> out) const {
+void DsrRouteRequestRepr::Emit(std::span<uint8_t> out) const {
   assert(addresses.size() <= kMaxAddresses);
   uint8_t* p = EmitTl(out, dsr_option_type::kRouteRequest, BufferLen() - 2);
   StoreBe16(p, identification);
@@ -75,17 +75,17 @@ void DsrRouteRequest::Emit(std::span<uint8_t> out) const {
 
 // ---- Route Reply (§6.3) ----
 
-Result<DsrRouteReply> DsrRouteReply::Parse(const DsrOptionView& view) {
+Result<DsrRouteReplyRepr> DsrRouteReplyRepr::Parse(const DsrOptionView& view) {
   const size_t n = view.DataLen();
   if (n < 1 || (n - 1) % 4 != 0) return Unexpected{ParseError::kMalformed};
   const auto d = view.Data();
-  DsrRouteReply r;
+  DsrRouteReplyRepr r;
   r.last_hop_external = (d[0] & 0x80) != 0;  // Reserved bits ignored on receipt
   r.addresses = ReadAddresses(d.subspan(1));
   return r;
 }
 
-void DsrRouteReply::Emit(std::span<uint8_t> out) const {
+void DsrRouteReplyRepr::Emit(std::span<uint8_t> out) const {
   assert(addresses.size() <= kMaxAddresses);
   uint8_t* p = EmitTl(out, dsr_option_type::kRouteReply, BufferLen() - 2);
   p[0] = last_hop_external ? 0x80 : 0x00;
@@ -94,7 +94,7 @@ void DsrRouteReply::Emit(std::span<uint8_t> out) const {
 
 // ---- Route Error (§6.4) ----
 
-size_t DsrRouteError::TypeSpecificLen() const {
+size_t DsrRouteErrorRepr::TypeSpecificLen() const {
   switch (error_type) {
     case kNodeUnreachable:
       return 4;
@@ -107,11 +107,11 @@ size_t DsrRouteError::TypeSpecificLen() const {
   }
 }
 
-Result<DsrRouteError> DsrRouteError::Parse(const DsrOptionView& view) {
+Result<DsrRouteErrorRepr> DsrRouteErrorRepr::Parse(const DsrOptionView& view) {
   const size_t n = view.DataLen();
   if (n < 10) return Unexpected{ParseError::kMalformed};
   const auto d = view.Data();
-  DsrRouteError r;
+  DsrRouteErrorRepr r;
   r.error_type = d[0];
   r.salvage = d[1] & 0x0F;  // high nibble reserved
   r.error_source = Ipv4Address::FromBytes(d.data() + 2);
@@ -136,7 +136,7 @@ Result<DsrRouteError> DsrRouteError::Parse(const DsrOptionView& view) {
   return r;
 }
 
-void DsrRouteError::Emit(std::span<uint8_t> out) const {
+void DsrRouteErrorRepr::Emit(std::span<uint8_t> out) const {
   uint8_t* p = EmitTl(out, dsr_option_type::kRouteError, BufferLen() - 2);
   p[0] = error_type;
   p[1] = salvage & 0x0F;
@@ -161,24 +161,24 @@ void DsrRouteError::Emit(std::span<uint8_t> out) const {
 
 // ---- Acknowledgement Request (§6.5) and Acknowledgement (§6.6) ----
 
-Result<DsrAckRequest> DsrAckRequest::Parse(const DsrOptionView& view) {
+Result<DsrAckRequestRepr> DsrAckRequestRepr::Parse(const DsrOptionView& view) {
   if (view.DataLen() != 2) return Unexpected{ParseError::kMalformed};
-  return DsrAckRequest{.identification = LoadBe16(view.Data().data())};
+  return DsrAckRequestRepr{.identification = LoadBe16(view.Data().data())};
 }
 
-void DsrAckRequest::Emit(std::span<uint8_t> out) const {
+void DsrAckRequestRepr::Emit(std::span<uint8_t> out) const {
   StoreBe16(EmitTl(out, dsr_option_type::kAckRequest, 2), identification);
 }
 
-Result<DsrAck> DsrAck::Parse(const DsrOptionView& view) {
+Result<DsrAckRepr> DsrAckRepr::Parse(const DsrOptionView& view) {
   if (view.DataLen() != 10) return Unexpected{ParseError::kMalformed};
   const uint8_t* d = view.Data().data();
-  return DsrAck{.identification = LoadBe16(d),
-                .ack_source = Ipv4Address::FromBytes(d + 2),
-                .ack_destination = Ipv4Address::FromBytes(d + 6)};
+  return DsrAckRepr{.identification = LoadBe16(d),
+                    .ack_source = Ipv4Address::FromBytes(d + 2),
+                    .ack_destination = Ipv4Address::FromBytes(d + 6)};
 }
 
-void DsrAck::Emit(std::span<uint8_t> out) const {
+void DsrAckRepr::Emit(std::span<uint8_t> out) const {
   uint8_t* p = EmitTl(out, dsr_option_type::kAck, 10);
   StoreBe16(p, identification);
   ack_source.CopyTo(p + 2);
@@ -189,12 +189,12 @@ void DsrAck::Emit(std::span<uint8_t> out) const {
 // The 16 bits after Opt Data Len: F 0x8000, L 0x4000, Reserved 0x3C00,
 // Salvage 0x03C0, Segs Left 0x003F.
 
-Result<DsrSourceRoute> DsrSourceRoute::Parse(const DsrOptionView& view) {
+Result<DsrSourceRouteRepr> DsrSourceRouteRepr::Parse(const DsrOptionView& view) {
   const size_t n = view.DataLen();
   if (n < 2 || (n - 2) % 4 != 0) return Unexpected{ParseError::kMalformed};
   const auto d = view.Data();
   const uint16_t bits = LoadBe16(d.data());
-  DsrSourceRoute r;
+  DsrSourceRouteRepr r;
   r.first_hop_external = (bits & 0x8000) != 0;
   r.last_hop_external = (bits & 0x4000) != 0;
   r.salvage = static_cast<uint8_t>((bits >> 6) & 0x0F);
@@ -204,7 +204,7 @@ Result<DsrSourceRoute> DsrSourceRoute::Parse(const DsrOptionView& view) {
   return r;
 }
 
-void DsrSourceRoute::Emit(std::span<uint8_t> out) const {
+void DsrSourceRouteRepr::Emit(std::span<uint8_t> out) const {
   assert(addresses.size() <= kMaxAddresses);
   uint8_t* p = EmitTl(out, dsr_option_type::kSourceRoute, BufferLen() - 2);
   const auto bits =
@@ -216,48 +216,48 @@ void DsrSourceRoute::Emit(std::span<uint8_t> out) const {
 
 // ---- Unknown options (§6.1) ----
 
-void DsrUnknownOption::Emit(std::span<uint8_t> out) const {
+void DsrUnknownOptionRepr::Emit(std::span<uint8_t> out) const {
   uint8_t* p = EmitTl(out, type, data.size());
   if (!data.empty()) std::memcpy(p, data.data(), data.size());
 }
 
 // ---- Dispatch ----
 
-Result<DsrOption> ParseDsrOption(const DsrOptionView& view) {
-  // Wraps a per-option Result<T> into a Result<DsrOption>.
-  auto lift = [](auto r) -> Result<DsrOption> {
+Result<DsrOptionRepr> ParseDsrOption(const DsrOptionView& view) {
+  // Wraps a per-option Result<T> into a Result<DsrOptionRepr>.
+  auto lift = [](auto r) -> Result<DsrOptionRepr> {
     if (!r) return Unexpected{r.error()};
-    return DsrOption(std::move(*r));
+    return DsrOptionRepr(std::move(*r));
   };
   switch (view.Type()) {
     case dsr_option_type::kPad1:
-      return DsrOption(DsrPad1{});
+      return DsrOptionRepr(DsrPad1Repr{});
     case dsr_option_type::kPadN:
-      return DsrOption(DsrPadN{.data_len = view.DataLen()});
+      return DsrOptionRepr(DsrPadNRepr{.data_len = view.DataLen()});
     case dsr_option_type::kRouteRequest:
-      return lift(DsrRouteRequest::Parse(view));
+      return lift(DsrRouteRequestRepr::Parse(view));
     case dsr_option_type::kRouteReply:
-      return lift(DsrRouteReply::Parse(view));
+      return lift(DsrRouteReplyRepr::Parse(view));
     case dsr_option_type::kRouteError:
-      return lift(DsrRouteError::Parse(view));
+      return lift(DsrRouteErrorRepr::Parse(view));
     case dsr_option_type::kAckRequest:
-      return lift(DsrAckRequest::Parse(view));
+      return lift(DsrAckRequestRepr::Parse(view));
     case dsr_option_type::kAck:
-      return lift(DsrAck::Parse(view));
+      return lift(DsrAckRepr::Parse(view));
     case dsr_option_type::kSourceRoute:
-      return lift(DsrSourceRoute::Parse(view));
+      return lift(DsrSourceRouteRepr::Parse(view));
     default: {
       const auto d = view.Data();
-      return DsrOption(DsrUnknownOption{.type = view.Type(), .data = {d.begin(), d.end()}});
+      return DsrOptionRepr(DsrUnknownOptionRepr{.type = view.Type(), .data = {d.begin(), d.end()}});
     }
   }
 }
 
-size_t DsrOptionBufferLen(const DsrOption& option) {
+size_t DsrOptionBufferLen(const DsrOptionRepr& option) {
   return std::visit([](const auto& o) { return o.BufferLen(); }, option);
 }
 
-void EmitDsrOption(const DsrOption& option, std::span<uint8_t> out) {
+void EmitDsrOption(const DsrOptionRepr& option, std::span<uint8_t> out) {
   std::visit([out](const auto& o) { o.Emit(out); }, option);
 }
 

@@ -90,7 +90,7 @@ class DsrRouting final : public Ipv4RoutingProtocol {
   // Sends a DSR packet along `route` (route[0] = this node): emits the Source
   // Route option (if route has intermediate hops) ahead of `options`, then
   // transmits to route[1]. `ip` gives src/dst/ttl/identification.
-  bool SendAlongRoute(const DsrRoute& route, std::vector<wire::DsrOption> options,
+  bool SendAlongRoute(const DsrRoute& route, std::vector<wire::DsrOptionRepr> options,
                       uint8_t next_header, Packet inner, wire::Ipv4Repr ip, uint8_t salvage = 0);
   // Emits header + inner into one packet.
   Packet Encapsulate(const wire::DsrHeaderRepr& header, Packet inner) const;
@@ -107,15 +107,15 @@ class DsrRouting final : public Ipv4RoutingProtocol {
   void StartDiscovery(Ipv4Address target);
   void SendRequest(Ipv4Address target);
   void OnDiscoveryTimer(Ipv4Address target);
-  void OnRouteRequest(const wire::DsrRouteRequest& rreq, const wire::DsrHeaderRepr& header,
+  void OnRouteRequest(const wire::DsrRouteRequestRepr& rreq, const wire::DsrHeaderRepr& header,
                       const wire::Ipv4Repr& ip);
-  void OnRouteReply(const wire::DsrRouteReply& rrep, const wire::Ipv4Repr& ip);
+  void OnRouteReply(const wire::DsrRouteReplyRepr& rrep, const wire::Ipv4Repr& ip);
   void SendReply(const DsrRoute& route_to_return, const DsrRoute& path_back);
   void RebroadcastRequest(wire::DsrHeaderRepr header, wire::Ipv4Repr ip);
 
   // --- dsr-maintenance.cc ---
   void OnLinkFailure(const Packet& datagram);
-  void OnRouteError(const wire::DsrRouteError& rerr, const wire::Ipv4Repr& ip);
+  void OnRouteError(const wire::DsrRouteErrorRepr& rerr, const wire::Ipv4Repr& ip);
   void SendRouteError(Ipv4Address unreachable, Ipv4Address to, uint8_t salvage,
                       const DsrRoute* known_back);
   bool Salvage(const wire::Ipv4Repr& ip, wire::DsrHeaderRepr header, Packet inner);
@@ -144,7 +144,7 @@ class DsrRouting final : public Ipv4RoutingProtocol {
   std::map<Ipv4Address, EventId> discovery_timers_;
   EventId send_buffer_timer_;
   // Route Errors to piggyback on our next Route Request (§8.3.5).
-  std::vector<wire::DsrRouteError> pending_gratuitous_errors_;
+  std::vector<wire::DsrRouteErrorRepr> pending_gratuitous_errors_;
   // Gratuitous Route Reply hold-off per (originator, last hop) (§8.4.3).
   std::map<std::pair<Ipv4Address, Ipv4Address>, Time> grat_reply_sent_;
   DsrCounters counters_;

@@ -25,15 +25,15 @@
 namespace swarmnet {
 
 // The whole route the packet follows, both ends included.
-DsrRoute FullRoute(Ipv4Address ip_src, Ipv4Address ip_dst, const wire::DsrSourceRoute& sr);
+DsrRoute FullRoute(Ipv4Address ip_src, Ipv4Address ip_dst, const wire::DsrSourceRouteRepr& sr);
 
 // Index in FullRoute of the node the packet is being transmitted to.
-size_t ReceiverIndex(const wire::DsrSourceRoute& sr);
+size_t ReceiverIndex(const wire::DsrSourceRouteRepr& sr);
 
 // The option for sending along `route` from route[0] (route has >= 3 nodes:
 // a 2-node route needs no Source Route option). `salvage` > 0 marks a salvaged
 // packet whose IP source is not route[0].
-wire::DsrSourceRoute MakeSourceRoute(const DsrRoute& route, uint8_t salvage = 0);
+wire::DsrSourceRouteRepr MakeSourceRoute(const DsrRoute& route, uint8_t salvage = 0);
 
 // Position of `node` in `route`, if present.
 std::optional<size_t> IndexOf(const DsrRoute& route, Ipv4Address node);

@@ -105,7 +105,7 @@ struct DsrHeaderRepr {
   // Must stay false for an Options header; Parse never sets it (Check rejects
   // F = 1). Kept so a repr states the whole fixed portion.
   bool flow_state = false;
-  std::vector<DsrOption> options{};  // in wire order, padding included
+  std::vector<DsrOptionRepr> options{};  // in wire order, padding included
 
   // Fails with the first option's error (all options must parse).
   static Result<DsrHeaderRepr> Parse(const DsrHeaderView& view);
@@ -115,14 +115,14 @@ struct DsrHeaderRepr {
   // First option of type T, or nullptr.
   template <class T>
   const T* Find() const {
-    for (const DsrOption& o : options) {
+    for (const DsrOptionRepr& o : options) {
       if (const T* t = std::get_if<T>(&o)) return t;
     }
     return nullptr;
   }
   template <class T>
   T* Find() {
-    for (DsrOption& o : options) {
+    for (DsrOptionRepr& o : options) {
       if (T* t = std::get_if<T>(&o)) return t;
     }
     return nullptr;

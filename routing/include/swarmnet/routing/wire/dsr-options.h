@@ -65,49 +65,49 @@ class DsrOptionView {
 };
 
 // §6.8: a single zero-length padding octet (no length field).
-struct DsrPad1 {
+struct DsrPad1Repr {
   size_t BufferLen() const { return 1; }
   void Emit(std::span<uint8_t> out) const;
-  friend bool operator==(const DsrPad1&, const DsrPad1&) = default;
+  friend bool operator==(const DsrPad1Repr&, const DsrPad1Repr&) = default;
 };
 
 // §6.9: 2 + data_len octets of padding; the data octets are sent as zero and
 // ignored on receipt.
-struct DsrPadN {
+struct DsrPadNRepr {
   uint8_t data_len = 0;
   size_t BufferLen() const { return 2 + size_t{data_len}; }
   void Emit(std::span<uint8_t> out) const;
-  friend bool operator==(const DsrPadN&, const DsrPadN&) = default;
+  friend bool operator==(const DsrPadNRepr&, const DsrPadNRepr&) = default;
 };
 
 // §6.2 Route Request.
 //   | Type = 1 | Opt Data Len | Identification (16) |
 //   | Target Address | Address[1] | ... | Address[n] |
 // Opt Data Len = 6 + 4n.
-struct DsrRouteRequest {
+struct DsrRouteRequestRepr {
   static constexpr size_t kMaxAddresses = (255 - 6) / 4;  // 62
   uint16_t identification = 0;
   Ipv4Address target{};
   std::vector<Ipv4Address> addresses{};  // nodes the request has passed, in order
 
-  static Result<DsrRouteRequest> Parse(const DsrOptionView& view);
+  static Result<DsrRouteRequestRepr> Parse(const DsrOptionView& view);
   size_t BufferLen() const { return 2 + 6 + 4 * addresses.size(); }
   void Emit(std::span<uint8_t> out) const;  // addresses.size() <= kMaxAddresses
-  friend bool operator==(const DsrRouteRequest&, const DsrRouteRequest&) = default;
+  friend bool operator==(const DsrRouteRequestRepr&, const DsrRouteRequestRepr&) = default;
 };
 
 // §6.3 Route Reply.
 //   | Type = 2 | Opt Data Len |L| Reserved (7) | Address[1] | ... | Address[n] |
 // Opt Data Len = 1 + 4n. L: the last hop (to the final address) is external.
-struct DsrRouteReply {
+struct DsrRouteReplyRepr {
   static constexpr size_t kMaxAddresses = (255 - 1) / 4;  // 63
   bool last_hop_external = false;
   std::vector<Ipv4Address> addresses{};  // the source route being returned
 
-  static Result<DsrRouteReply> Parse(const DsrOptionView& view);
+  static Result<DsrRouteReplyRepr> Parse(const DsrOptionView& view);
   size_t BufferLen() const { return 2 + 1 + 4 * addresses.size(); }
   void Emit(std::span<uint8_t> out) const;  // addresses.size() <= kMaxAddresses
-  friend bool operator==(const DsrRouteReply&, const DsrRouteReply&) = default;
+  friend bool operator==(const DsrRouteReplyRepr&, const DsrRouteReplyRepr&) = default;
 };
 
 // §6.4 Route Error.
@@ -115,7 +115,7 @@ struct DsrRouteReply {
 //   | Error Source Address | Error Destination Address |
 //   | Type-Specific Information ... |
 // Opt Data Len = 10 + length of the type-specific information.
-struct DsrRouteError {
+struct DsrRouteErrorRepr {
   static constexpr uint8_t kNodeUnreachable = 1;        // §6.4.1: 4-octet address
   static constexpr uint8_t kFlowStateNotSupported = 2;  // §6.4.2: none
   static constexpr uint8_t kOptionNotSupported = 3;     // §6.4.3: 1-octet option type
@@ -130,33 +130,33 @@ struct DsrRouteError {
 
   // kMalformed if Opt Data Len < 10, or it does not match the type-specific
   // length of a known error type.
-  static Result<DsrRouteError> Parse(const DsrOptionView& view);
+  static Result<DsrRouteErrorRepr> Parse(const DsrOptionView& view);
   size_t BufferLen() const { return 2 + 10 + TypeSpecificLen(); }
   void Emit(std::span<uint8_t> out) const;  // requires BufferLen() <= 257
   size_t TypeSpecificLen() const;
-  friend bool operator==(const DsrRouteError&, const DsrRouteError&) = default;
+  friend bool operator==(const DsrRouteErrorRepr&, const DsrRouteErrorRepr&) = default;
 };
 
 // §6.5 Acknowledgement Request: | Type = 160 | Opt Data Len = 2 | Identification |
-struct DsrAckRequest {
+struct DsrAckRequestRepr {
   uint16_t identification = 0;
-  static Result<DsrAckRequest> Parse(const DsrOptionView& view);
+  static Result<DsrAckRequestRepr> Parse(const DsrOptionView& view);
   size_t BufferLen() const { return 4; }
   void Emit(std::span<uint8_t> out) const;
-  friend bool operator==(const DsrAckRequest&, const DsrAckRequest&) = default;
+  friend bool operator==(const DsrAckRequestRepr&, const DsrAckRequestRepr&) = default;
 };
 
 // §6.6 Acknowledgement:
 //   | Type = 32 | Opt Data Len = 10 | Identification |
 //   | ACK Source Address | ACK Destination Address |
-struct DsrAck {
+struct DsrAckRepr {
   uint16_t identification = 0;
   Ipv4Address ack_source{};       // node sending the acknowledgement
   Ipv4Address ack_destination{};  // node the acknowledgement is for
-  static Result<DsrAck> Parse(const DsrOptionView& view);
+  static Result<DsrAckRepr> Parse(const DsrOptionView& view);
   size_t BufferLen() const { return 12; }
   void Emit(std::span<uint8_t> out) const;
-  friend bool operator==(const DsrAck&, const DsrAck&) = default;
+  friend bool operator==(const DsrAckRepr&, const DsrAckRepr&) = default;
 };
 
 // §6.7 DSR Source Route.
@@ -165,7 +165,7 @@ struct DsrAck {
 // Opt Data Len = 2 + 4n. Address[i] are the intermediate hops only (the IP
 // source and destination are in the IP header). Segs Left counts the listed
 // hops still to visit, so Address[n - segs_left + 1] is the next one.
-struct DsrSourceRoute {
+struct DsrSourceRouteRepr {
   static constexpr size_t kMaxAddresses = (255 - 2) / 4;  // 63
   bool first_hop_external = false;
   bool last_hop_external = false;
@@ -174,15 +174,15 @@ struct DsrSourceRoute {
   std::vector<Ipv4Address> addresses{};
 
   // kMalformed if Opt Data Len is not 2 + 4n or Segs Left > n.
-  static Result<DsrSourceRoute> Parse(const DsrOptionView& view);
+  static Result<DsrSourceRouteRepr> Parse(const DsrOptionView& view);
   size_t BufferLen() const { return 2 + 2 + 4 * addresses.size(); }
   void Emit(std::span<uint8_t> out) const;  // addresses.size() <= kMaxAddresses
-  friend bool operator==(const DsrSourceRoute&, const DsrSourceRoute&) = default;
+  friend bool operator==(const DsrSourceRouteRepr&, const DsrSourceRouteRepr&) = default;
 };
 
 // Any option type not above (including the flow-state options of §7.2), kept
 // verbatim so it can be forwarded, removed or marked as §6.1 asks.
-struct DsrUnknownOption {
+struct DsrUnknownOptionRepr {
   uint8_t type = 0;
   std::vector<uint8_t> data{};  // at most 255 octets
 
@@ -194,16 +194,17 @@ struct DsrUnknownOption {
   }
   size_t BufferLen() const { return 2 + data.size(); }
   void Emit(std::span<uint8_t> out) const;
-  friend bool operator==(const DsrUnknownOption&, const DsrUnknownOption&) = default;
+  friend bool operator==(const DsrUnknownOptionRepr&, const DsrUnknownOptionRepr&) = default;
 };
 
-using DsrOption = std::variant<DsrPad1, DsrPadN, DsrRouteRequest, DsrRouteReply, DsrRouteError,
-                               DsrAckRequest, DsrAck, DsrSourceRoute, DsrUnknownOption>;
+using DsrOptionRepr = std::variant<DsrPad1Repr, DsrPadNRepr, DsrRouteRequestRepr, DsrRouteReplyRepr,
+                                   DsrRouteErrorRepr, DsrAckRequestRepr, DsrAckRepr,
+                                   DsrSourceRouteRepr, DsrUnknownOptionRepr>;
 
-// Dispatches on the option type. Unknown types become DsrUnknownOption and
+// Dispatches on the option type. Unknown types become DsrUnknownOptionRepr and
 // never fail; known types fail as their Parse does.
-Result<DsrOption> ParseDsrOption(const DsrOptionView& view);
-size_t DsrOptionBufferLen(const DsrOption& option);
-void EmitDsrOption(const DsrOption& option, std::span<uint8_t> out);
+Result<DsrOptionRepr> ParseDsrOption(const DsrOptionView& view);
+size_t DsrOptionBufferLen(const DsrOptionRepr& option);
+void EmitDsrOption(const DsrOptionRepr& option, std::span<uint8_t> out);
 
 }  // namespace swarmnet::wire
