@@ -35,6 +35,29 @@ TEST(ArpTest, EmitRequestIsByteExact) {
   EXPECT_EQ(out, kRequest);
 }
 
+TEST(ArpTest, SettersRewriteInPlace) {
+  auto out = kRequest;
+  auto v = ArpMutView::Check(out);
+  ASSERT_TRUE(v);
+  // Turn the request into its reply, field by field.
+  v->SetOperation(static_cast<uint16_t>(ArpOperation::kReply));
+  v->SetSenderHardwareAddress(Mac48Address::FromNodeIndex(1));
+  v->SetSenderProtocolAddress(Ipv4Address(10, 0, 0, 2));
+  v->SetTargetHardwareAddress(Mac48Address::FromNodeIndex(0));
+  v->SetTargetProtocolAddress(Ipv4Address(10, 0, 0, 1));
+  const ArpRepr reply{.operation = ArpOperation::kReply,
+                      .sender_hw = Mac48Address::FromNodeIndex(1),
+                      .sender_ip = Ipv4Address(10, 0, 0, 2),
+                      .target_hw = Mac48Address::FromNodeIndex(0),
+                      .target_ip = Ipv4Address(10, 0, 0, 1)};
+  auto back = ArpRepr::Parse(*ArpView::Check(out));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(*back, reply);
+  std::vector<uint8_t> emitted(28, 0x5A);
+  reply.Emit(emitted);
+  EXPECT_EQ(emitted, out);
+}
+
 TEST(ArpTest, ParseRequest) {
   auto v = ArpView::Check(kRequest);
   ASSERT_TRUE(v);

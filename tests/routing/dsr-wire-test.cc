@@ -160,6 +160,123 @@ TEST(DsrOptionTest, SourceRoute) {
   EXPECT_EQ(EmitOption(DsrSourceRouteRepr{.addresses = many})[1], 254);
 }
 
+TEST(DsrOptionTest, TypedViewsReadTheFigures) {
+  // The views read the hand-assembled bytes of the tests above field by field.
+  const std::vector<uint8_t> sr_bytes = {0x60, 0x0e, 0x41, 0x42, 10, 0, 0, 2,
+                                         10,   0,    0,    3,    10, 0, 0, 4};
+  auto sr = DsrSourceRouteView::Check(*DsrOptionView::Check(sr_bytes));
+  ASSERT_TRUE(sr);
+  EXPECT_EQ(sr->Type(), dsr_option_type::kSourceRoute);
+  EXPECT_FALSE(sr->FirstHopExternal());
+  EXPECT_TRUE(sr->LastHopExternal());
+  EXPECT_EQ(sr->Salvage(), 5);
+  EXPECT_EQ(sr->SegmentsLeft(), 2);
+  ASSERT_EQ(sr->AddressCount(), 3u);
+  EXPECT_EQ(sr->Address(0), Node(2));
+  EXPECT_EQ(sr->Address(2), Node(4));
+
+  const std::vector<uint8_t> rerr_bytes = {0x03, 0x0e, 0x01, 0xF3, 10, 0, 0, 5,
+                                           10,   0,    0,    1,    10, 0, 0, 7};
+  auto rerr = DsrRouteErrorView::Check(*DsrOptionView::Check(rerr_bytes));
+  ASSERT_TRUE(rerr);
+  EXPECT_EQ(rerr->ErrorType(), DsrRouteErrorRepr::kNodeUnreachable);
+  EXPECT_EQ(rerr->Salvage(), 3);  // the reserved nibble is not salvage
+  EXPECT_EQ(rerr->ErrorSource(), Node(5));
+  EXPECT_EQ(rerr->ErrorDestination(), Node(1));
+  EXPECT_EQ(rerr->UnreachableNode(), Node(7));
+
+  // A typed check refuses an Opt Data Len its layout cannot have.
+  const std::vector<uint8_t> short_ack = {0x20, 0x02, 0x00, 0x07};
+  EXPECT_EQ(DsrAckView::Check(*DsrOptionView::Check(short_ack)).error(), ParseError::kMalformed);
+  EXPECT_TRUE(DsrAckRequestView::Check(*DsrOptionView::Check(short_ack)));
+}
+
+TEST(DsrOptionTest, SettersRoundTripThroughParse) {
+  // Every option written field by field through its mutable view parses to
+  // the repr whose Emit writes the same bytes.
+  std::vector<uint8_t> rreq_bytes(DsrRouteRequestRepr{.addresses = {Node(1)}}.BufferLen(), 0);
+  rreq_bytes[0] = dsr_option_type::kRouteRequest;
+  rreq_bytes[1] = static_cast<uint8_t>(rreq_bytes.size() - 2);
+  auto rreq = DsrRouteRequestMutView::Check(*DsrOptionMutView::Check(rreq_bytes));
+  ASSERT_TRUE(rreq);
+  rreq->SetIdentification(0xBEEF);
+  rreq->SetTarget(Node(9));
+  rreq->SetAddress(0, Node(1));
+  const DsrRouteRequestRepr rreq_repr{
+      .identification = 0xBEEF, .target = Node(9), .addresses = {Node(1)}};
+  EXPECT_EQ(ParseOption<DsrRouteRequestRepr>(rreq_bytes), rreq_repr);
+  EXPECT_EQ(EmitOption(rreq_repr), rreq_bytes);
+
+  std::vector<uint8_t> rrep_bytes = {0x02, 0x05, 0x7F, 0, 0, 0, 0};  // reserved bits set
+  auto rrep = DsrRouteReplyMutView::Check(*DsrOptionMutView::Check(rrep_bytes));
+  ASSERT_TRUE(rrep);
+  rrep->SetLastHopExternal(true);
+  rrep->ClearReserved();
+  rrep->SetAddress(0, Node(3));
+  const DsrRouteReplyRepr rrep_repr{.last_hop_external = true, .addresses = {Node(3)}};
+  EXPECT_EQ(ParseOption<DsrRouteReplyRepr>(rrep_bytes), rrep_repr);
+  EXPECT_EQ(EmitOption(rrep_repr), rrep_bytes);
+
+  std::vector<uint8_t> ack_bytes = {0x20, 0x0a, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  auto ack = DsrAckMutView::Check(*DsrOptionMutView::Check(ack_bytes));
+  ASSERT_TRUE(ack);
+  ack->SetIdentification(7);
+  ack->SetAckSource(Node(2));
+  ack->SetAckDestination(Node(1));
+  const DsrAckRepr ack_repr{.identification = 7, .ack_source = Node(2), .ack_destination = Node(1)};
+  EXPECT_EQ(ParseOption<DsrAckRepr>(ack_bytes), ack_repr);
+  EXPECT_EQ(EmitOption(ack_repr), ack_bytes);
+
+  std::vector<uint8_t> rerr_bytes = {0x03, 0x0b, 0, 0xF0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  auto rerr = DsrRouteErrorMutView::Check(*DsrOptionMutView::Check(rerr_bytes));
+  ASSERT_TRUE(rerr);
+  rerr->SetErrorType(DsrRouteErrorRepr::kOptionNotSupported);
+  rerr->SetSalvage(0x1F);  // masked to 4 bits, reserved nibble kept...
+  EXPECT_EQ(rerr_bytes[3], 0xFF);
+  rerr->ClearReserved();  // ...until cleared
+  rerr->SetErrorSource(Node(2));
+  rerr->SetErrorDestination(Node(1));
+  rerr->SetUnsupportedOption(0x85);
+  const DsrRouteErrorRepr rerr_repr{.error_type = DsrRouteErrorRepr::kOptionNotSupported,
+                                    .salvage = 0x0F,
+                                    .error_source = Node(2),
+                                    .error_destination = Node(1),
+                                    .unsupported_option = 0x85};
+  EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(rerr_bytes), rerr_repr);
+  EXPECT_EQ(EmitOption(rerr_repr), rerr_bytes);
+}
+
+TEST(DsrOptionTest, SegmentsLeftRewriteInPlace) {
+  const DsrSourceRouteRepr sr{.first_hop_external = true,
+                              .last_hop_external = true,
+                              .salvage = 9,
+                              .segments_left = 3,
+                              .addresses = {Node(2), Node(3), Node(4)}};
+  auto bytes = EmitOption(sr);
+  bytes[2] |= 0x3C;  // set the reserved bits: the rewrite must keep them
+  auto view = DsrSourceRouteMutView::Check(*DsrOptionMutView::Check(bytes));
+  ASSERT_TRUE(view);
+  DsrSourceRouteRepr expected = sr;
+  for (int left = 3; left > 0; --left) {
+    ASSERT_TRUE(view->DecrementSegmentsLeft());
+    expected.segments_left = static_cast<uint8_t>(left - 1);
+    EXPECT_EQ(view->SegmentsLeft(), left - 1);
+    EXPECT_EQ(ParseOption<DsrSourceRouteRepr>(bytes), expected);
+    auto reemitted = EmitOption(expected);
+    reemitted[2] |= 0x3C;
+    EXPECT_EQ(bytes, reemitted);  // only the Segs Left bits changed
+  }
+  const auto at_zero = bytes;
+  EXPECT_FALSE(view->DecrementSegmentsLeft());
+  EXPECT_EQ(bytes, at_zero);
+  // SetSegmentsLeft masks to the field's 6 bits and touches nothing else.
+  view->SetSegmentsLeft(0xFF);
+  EXPECT_EQ(view->SegmentsLeft(), 0x3F);
+  EXPECT_EQ(view->Salvage(), 9);
+  EXPECT_TRUE(view->FirstHopExternal());
+  EXPECT_TRUE(view->LastHopExternal());
+}
+
 TEST(DsrOptionTest, Padding) {
   EXPECT_EQ(EmitOption(DsrPad1Repr{}), (std::vector<uint8_t>{224}));
   EXPECT_EQ(EmitOption(DsrPadNRepr{.data_len = 3}), (std::vector<uint8_t>{0, 3, 0, 0, 0}));
@@ -232,6 +349,38 @@ TEST(DsrHeaderTest, EmitIsByteExact) {
   std::vector<uint8_t> out(h.BufferLen());
   h.Emit(out);
   EXPECT_EQ(out, expected);
+}
+
+TEST(DsrHeaderTest, EmitOverGarbageAndMutableOptions) {
+  const DsrHeaderRepr h{
+      .next_header = 17,
+      .options = {DsrAckRequestRepr{.identification = 0x0102},
+                  DsrSourceRouteRepr{.segments_left = 1, .addresses = {Node(2)}}}};
+  std::vector<uint8_t> out(h.BufferLen() + 2, 0xFF);
+  h.Emit(out);
+  EXPECT_EQ(out[1], 0x00);              // F and the reserved bits written as zero
+  EXPECT_EQ(out[h.BufferLen()], 0xFF);  // nothing past the header
+  auto back = DsrHeaderRepr::Parse(*DsrHeaderView::Check(out));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(*back, h);
+
+  // The options of a mutable header are mutable views: a relay's rewrite.
+  auto v = DsrHeaderMutView::Check(out);
+  ASSERT_TRUE(v);
+  for (DsrOptionMutView o : v->Options()) {
+    if (o.Type() == dsr_option_type::kSourceRoute) {
+      ASSERT_TRUE(DsrSourceRouteMutView::Check(o)->DecrementSegmentsLeft());
+    }
+  }
+  DsrHeaderRepr relayed = h;
+  relayed.Find<DsrSourceRouteRepr>()->segments_left = 0;
+  EXPECT_EQ(*DsrHeaderRepr::Parse(*DsrHeaderView::Check(out)), relayed);
+  // The fixed portion's setters.
+  v->SetNextHeader(kDsrNoNextHeader);
+  v->SetFlowState(true);
+  EXPECT_EQ(DsrHeaderView::Check(out).error(), ParseError::kUnsupported);
+  v->SetFlowState(false);
+  EXPECT_EQ(DsrHeaderView::Check(out)->NextHeader(), kDsrNoNextHeader);
 }
 
 TEST(DsrHeaderTest, ParseIterateAndRoundTrip) {

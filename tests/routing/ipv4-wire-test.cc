@@ -291,16 +291,81 @@ TEST(Ipv4Test, DecrementTtlMatchesFullRecompute) {
                .payload_len = 0};
     std::vector<uint8_t> p(20);
     r.Emit(p);
-    ASSERT_TRUE(DecrementTtl(p));
+    auto v = Ipv4MutView::Check(p);
+    ASSERT_TRUE(v);
+    ASSERT_TRUE(v->DecrementTtl());
+    EXPECT_TRUE(v->ChecksumValid());
     --r.ttl;
     std::vector<uint8_t> expected(20);
     r.Emit(expected);
-    ASSERT_EQ(p, expected) << i;
+    ASSERT_EQ(p, expected) << i;  // the incremental checksum is the full one
   }
-  std::vector<uint8_t> p(20);
-  Ipv4Repr{.ttl = 1}.Emit(p);
-  EXPECT_FALSE(DecrementTtl(p));
-  EXPECT_EQ(p[8], 1);
+  for (const uint8_t ttl : {0, 1}) {
+    std::vector<uint8_t> p(20);
+    Ipv4Repr{.ttl = ttl}.Emit(p);
+    const auto before = p;
+    EXPECT_FALSE(Ipv4MutView::Check(p)->DecrementTtl());
+    EXPECT_EQ(p, before);  // nothing changed
+  }
+}
+
+TEST(Ipv4Test, EmitWritesEveryOctetThroughTheSetters) {
+  // Emit into bytes that hold garbage (Packet::Prepend's head room is not
+  // cleared): every octet, reserved flag included, must come out right.
+  const Ipv4Repr r{.src = Ipv4Address(192, 168, 0, 1),
+                   .dst = Ipv4Address(192, 168, 0, 199),
+                   .protocol = ip_protocol::kUdp,
+                   .ttl = 64,
+                   .dont_fragment = true,
+                   .payload_len = 95};
+  for (const uint8_t fill : {0x00, 0xFF, 0xA5}) {
+    std::vector<uint8_t> out(20, fill);
+    r.Emit(out);
+    const auto expected = WikipediaPacket();
+    EXPECT_TRUE(std::equal(out.begin(), out.end(), expected.begin())) << int{fill};
+  }
+}
+
+TEST(Ipv4Test, SettersRoundTripThroughParse) {
+  auto p = WikipediaPacket();
+  auto v = Ipv4MutView::Check(p);
+  ASSERT_TRUE(v);
+  v->SetDscp(46);
+  v->SetEcn(2);
+  v->SetIdentification(0x1234);
+  v->SetDontFragment(false);
+  v->SetTtl(7);
+  v->SetProtocol(ip_protocol::kDsr);
+  v->SetSource(Ipv4Address(10, 0, 0, 1));
+  v->SetDestination(Ipv4Address(10, 0, 0, 2));
+  EXPECT_FALSE(v->ChecksumValid());  // the setters leave the checksum alone
+  v->FillChecksum();
+  EXPECT_TRUE(v->ChecksumValid());
+  const Ipv4Repr expected{.src = Ipv4Address(10, 0, 0, 1),
+                          .dst = Ipv4Address(10, 0, 0, 2),
+                          .protocol = ip_protocol::kDsr,
+                          .ttl = 7,
+                          .dscp = 46,
+                          .ecn = 2,
+                          .identification = 0x1234,
+                          .dont_fragment = false,
+                          .payload_len = 95};
+  auto back = Ipv4Repr::Parse(*Ipv4View::Check(p));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(*back, expected);
+  // The same header from Emit: the setters write what Emit writes.
+  std::vector<uint8_t> emitted(20);
+  expected.Emit(emitted);
+  EXPECT_TRUE(std::equal(emitted.begin(), emitted.end(), p.begin()));
+  // Fragment fields, which Emit never sets.
+  v->SetMoreFragments(true);
+  v->SetFragmentOffset(0x1FFF);
+  EXPECT_TRUE(v->MoreFragments());
+  EXPECT_FALSE(v->DontFragment());
+  EXPECT_EQ(v->FragmentOffset(), 0x1FFF);
+  v->ClearFlags();
+  EXPECT_FALSE(v->MoreFragments());
+  EXPECT_EQ(v->FragmentOffset(), 0x1FFF);  // the offset is not a flag
 }
 
 }  // namespace

@@ -28,6 +28,31 @@ TEST(UdpTest, EmitIsByteExact) {
   EXPECT_EQ(out, kDatagram);
 }
 
+TEST(UdpTest, EmitOverGarbageAndSettersRoundTrip) {
+  // Emit writes the header through the view's setters; whatever the header
+  // octets held before does not show.
+  std::vector<uint8_t> out(13, 0xEE);
+  std::copy(kDatagram.begin() + 8, kDatagram.end(), out.begin() + 8);
+  const UdpRepr r{.src_port = 1234, .dst_port = 5678, .payload_len = 5};
+  r.Emit(out, kSrc, kDst);
+  EXPECT_EQ(out, kDatagram);
+  // Rewritten in place through a mutable view, then re-checksummed.
+  auto v = UdpMutView::Check(out);
+  ASSERT_TRUE(v);
+  v->SetSourcePort(53);
+  v->SetDestinationPort(9);
+  EXPECT_FALSE(v->ChecksumValid(kSrc, kDst));
+  v->FillChecksum(kSrc, kDst);
+  EXPECT_TRUE(v->ChecksumValid(kSrc, kDst));
+  const UdpRepr changed{.src_port = 53, .dst_port = 9, .payload_len = 5};
+  auto back = UdpRepr::Parse(*UdpView::Check(out), kSrc, kDst);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(*back, changed);
+  std::vector<uint8_t> emitted = out;
+  changed.Emit(emitted, kSrc, kDst);
+  EXPECT_EQ(emitted, out);  // the setters write what Emit writes
+}
+
 TEST(UdpTest, ParseAndRoundTrip) {
   auto v = UdpView::Check(kDatagram);
   ASSERT_TRUE(v);

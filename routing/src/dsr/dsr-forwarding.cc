@@ -32,7 +32,7 @@ bool DsrRouting::Forward(Packet datagram, const wire::Ipv4Repr& ip) {
     }
     sr_offset += o.Size();
   }
-  wire::DsrSourceRouteRepr* sr = header->Find<wire::DsrSourceRouteRepr>();
+  const wire::DsrSourceRouteRepr* sr = header->Find<wire::DsrSourceRouteRepr>();
   if (!found || sr == nullptr || sr->segments_left == 0) {
     Drop(datagram, DsrDropReason::kNotOnRoute);
     return false;
@@ -49,9 +49,10 @@ bool DsrRouting::Forward(Packet datagram, const wire::Ipv4Repr& ip) {
     Drop(datagram, DsrDropReason::kTtlExpired);
     return false;
   }
-  // §8.1.4: one more listed hop visited.
-  --sr->segments_left;
-  sr->Emit(datagram.MutableBytes().subspan(sr_offset, sr->BufferLen()));
+  // §8.1.4: one more listed hop visited, rewritten in place (the option was
+  // checked and parsed above, so its views check again without failing).
+  auto option = wire::DsrOptionMutView::Check(datagram.MutableBytes().subspan(sr_offset));
+  wire::DsrSourceRouteMutView::Check(*option)->DecrementSegmentsLeft();
   const bool control = header->next_header == wire::kDsrNoNextHeader;
   if (control) {
     ++counters_.control_packets_tx;

@@ -170,8 +170,10 @@ bool Ipv4::Forward(Packet datagram, Ipv4Address next_hop, uint32_t ifindex) {
     Drop(datagram, Ipv4DropReason::kBadHeader);
     return false;
   }
-  const size_t header_len = view->HeaderLen();
-  if (!wire::DecrementTtl(datagram.MutableBytes().first(header_len))) {
+  // The same bytes checked again, now writable (a shared buffer is copied
+  // here, not for a datagram the check above refused).
+  auto header = wire::Ipv4MutView::Check(datagram.MutableBytes());
+  if (!header->DecrementTtl()) {
     Drop(datagram, Ipv4DropReason::kTtlExpired);
     return false;
   }
