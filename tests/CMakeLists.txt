@@ -25,6 +25,11 @@ foreach(module wifi routing mobility control)
     swarmnet_module_tests(${module} swarmnet::${module})
   endif()
 endforeach()
+# White-box tests of a module's internals (headers under <module>/src, not
+# installed) include them as "<folder>/<file>.h".
+if(TARGET swarmnet-routing-tests)
+  target_include_directories(swarmnet-routing-tests PRIVATE ${PROJECT_SOURCE_DIR}/routing/src)
+endif()
 
 # Example scripts: exit codes of the command-line contract.
 if(SWARMNET_BUILD_EXAMPLES)

@@ -1,5 +1,6 @@
 // Relaying source-routed DSR packets (RFC 4728 §8.1.4) and what a node
 // learns from the packets it relays or receives (§3.4.1, §8.1.4, §8.2.5).
+#include "dsr-datagram.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/dsr/dsr-routing.h"
@@ -8,32 +9,16 @@
 
 namespace swarmnet {
 
-bool DsrRouting::Forward(Packet datagram, const wire::Ipv4Repr& ip) {
-  auto ipv = wire::Ipv4View::Check(datagram.Bytes());
-  if (!ipv) return false;
-  const size_t ip_len = ipv->HeaderLen();
-  auto view = wire::DsrHeaderView::Check(datagram.Bytes().subspan(ip_len));
-  if (!view) {
-    Drop(datagram, DsrDropReason::kMalformed);
+bool DsrRouting::Forward(Packet datagram) {
+  // Ipv4::Receive verified the checksum before handing the datagram over.
+  auto d = DsrDatagram::Parse(datagram, wire::ChecksumMode::kIgnore);
+  if (!d) {
+    if (d.error() == DsrDatagramError::kBadDsr) Drop(datagram, DsrDropReason::kMalformed);
     return false;
   }
-  auto header = wire::DsrHeaderRepr::Parse(*view);
-  if (!header) {
-    Drop(datagram, DsrDropReason::kMalformed);
-    return false;
-  }
-  // Where the Source Route option sits in the datagram, to rewrite it there.
-  size_t sr_offset = ip_len + wire::DsrHeaderView::kFixedLen;
-  bool found = false;
-  for (const wire::DsrOptionView o : view->Options()) {
-    if (o.Type() == wire::dsr_option_type::kSourceRoute) {
-      found = true;
-      break;
-    }
-    sr_offset += o.Size();
-  }
-  const wire::DsrSourceRouteRepr* sr = header->Find<wire::DsrSourceRouteRepr>();
-  if (!found || sr == nullptr || sr->segments_left == 0) {
+  const wire::Ipv4Repr& ip = d->ip;
+  const wire::DsrSourceRouteRepr* sr = d->SourceRoute();
+  if (sr == nullptr || sr->segments_left == 0) {
     Drop(datagram, DsrDropReason::kNotOnRoute);
     return false;
   }
@@ -44,22 +29,22 @@ bool DsrRouting::Forward(Packet datagram, const wire::Ipv4Repr& ip) {
     return false;
   }
   LearnAlong(r, at);
-  ProcessControlOptions(*header, ip, /*final_destination=*/false);
+  ProcessControlOptions(d->header, ip, /*final_destination=*/false);
   if (ip.ttl <= 1) {
     Drop(datagram, DsrDropReason::kTtlExpired);
     return false;
   }
   // §8.1.4: one more listed hop visited, rewritten in place (the option was
   // checked and parsed above, so its views check again without failing).
-  auto option = wire::DsrOptionMutView::Check(datagram.MutableBytes().subspan(sr_offset));
+  auto option =
+      wire::DsrOptionMutView::Check(datagram.MutableBytes().subspan(d->source_route_at.value()));
   wire::DsrSourceRouteMutView::Check(*option)->DecrementSegmentsLeft();
-  const bool control = header->next_header == wire::kDsrNoNextHeader;
-  if (control) {
+  if (d->IsControl()) {
     ++counters_.control_packets_tx;
     counters_.control_bytes_tx += datagram.Size();
   } else {
     ++counters_.data_forwarded;
-    counters_.data_header_bytes_tx += view->HeaderLen();
+    counters_.data_header_bytes_tx += d->dsr_header_len;
   }
   if (!ipv4_->Forward(std::move(datagram), r[at + 1], 0)) {
     ++counters_.drops[static_cast<size_t>(DsrDropReason::kTransmitFailed)];

@@ -2,6 +2,7 @@
 // could not reach is a broken link; the node removes it from its cache,
 // reports it to the packet's source with a Route Error (NODE_UNREACHABLE),
 // and salvages the packet over another cached route if it has one.
+#include "dsr-datagram.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/dsr/dsr-routing.h"
@@ -11,19 +12,15 @@
 namespace swarmnet {
 
 void DsrRouting::OnLinkFailure(const Packet& datagram) {
-  auto ipv = wire::Ipv4View::Check(datagram.Bytes());
-  if (!ipv) return;
-  auto ip = wire::Ipv4Repr::Parse(*ipv, wire::ChecksumMode::kIgnore);
-  if (!ip || ip->protocol != kProtocol || ip->dst.IsBroadcast()) return;
-  const size_t ip_len = ipv->HeaderLen();
-  auto view = wire::DsrHeaderView::Check(datagram.Bytes().subspan(ip_len));
-  if (!view) return;
-  auto header = wire::DsrHeaderRepr::Parse(*view);
-  if (!header) return;
+  // Our own transmission: its checksum is not in doubt.
+  auto d = DsrDatagram::Parse(datagram, wire::ChecksumMode::kIgnore);
+  if (!d || d->ip.dst.IsBroadcast()) return;
+  const wire::Ipv4Repr& ip = d->ip;
+  const wire::DsrHeaderRepr& header = d->header;
 
   // Who we sent it to: the next node after us on its route.
-  const wire::DsrSourceRouteRepr* sr = header->Find<wire::DsrSourceRouteRepr>();
-  const DsrRoute r = sr != nullptr ? FullRoute(ip->src, ip->dst, *sr) : DsrRoute{ip->src, ip->dst};
+  const wire::DsrSourceRouteRepr* sr = d->SourceRoute();
+  const DsrRoute r = sr != nullptr ? FullRoute(ip.src, ip.dst, *sr) : DsrRoute{ip.src, ip.dst};
   const auto at = IndexOf(r, self_);
   if (!at || *at + 1 >= r.size()) return;
   const Ipv4Address next = r[*at + 1];
@@ -33,11 +30,11 @@ void DsrRouting::OnLinkFailure(const Packet& datagram) {
   cache_->RemoveLink(self_, next, sim_->Now());
 
   Packet inner = datagram;
-  inner.RemoveFront(ip_len + view->HeaderLen());
-  const bool data = header->next_header != wire::kDsrNoNextHeader;
+  inner.RemoveFront(d->PayloadOffset());
+  const bool data = !d->IsControl();
   const uint8_t salvage = sr != nullptr ? sr->salvage : 0;
 
-  if (ip->src == self_ && salvage == 0) {
+  if (ip.src == self_ && salvage == 0) {
     // Our own packet failed on its first hop: no Route Error needed, we know.
     // Tell others on our next Request, and send the packet again over
     // another route, or buffer it and rediscover (§8.3.3's "retransmit").
@@ -50,19 +47,19 @@ void DsrRouting::OnLinkFailure(const Packet& datagram) {
     }
     if (!data) return Drop(datagram, DsrDropReason::kLinkFailure);
     ++counters_.rerouted_at_source;
-    send_buffer_->Enqueue({std::move(inner), ip->dst, header->next_header, {}}, sim_->Now());
+    send_buffer_->Enqueue({std::move(inner), ip.dst, header.next_header, {}}, sim_->Now());
     ScheduleSendBufferExpiry();
-    if (cache_->Peek(ip->dst, sim_->Now())) {
-      SendFromBuffer(ip->dst);
+    if (cache_->Peek(ip.dst, sim_->Now())) {
+      SendFromBuffer(ip.dst);
     } else {
-      StartDiscovery(ip->dst);
+      StartDiscovery(ip.dst);
     }
     return;
   }
 
   // A relay (or a salvager). A Route Error whose own delivery fails is not
   // reported again: that could loop (§8.3.4 sends errors about data only).
-  if (header->Find<wire::DsrRouteErrorRepr>() != nullptr && !data) {
+  if (header.Find<wire::DsrRouteErrorRepr>() != nullptr && !data) {
     return Drop(datagram, DsrDropReason::kLinkFailure);
   }
   // §8.3.4: report to the IP source over the reverse of the route we know
@@ -70,9 +67,9 @@ void DsrRouting::OnLinkFailure(const Packet& datagram) {
   // before reaching us: then that prefix does not lead to the source.
   DsrRoute back;
   if (salvage == 0) back = ReversedPrefix(r, *at);
-  SendRouteError(next, ip->src, salvage, salvage == 0 ? &back : nullptr);
+  SendRouteError(next, ip.src, salvage, salvage == 0 ? &back : nullptr);
   if (!data) return Drop(datagram, DsrDropReason::kLinkFailure);
-  if (!Salvage(*ip, *header, std::move(inner))) {
+  if (!Salvage(ip, header, std::move(inner))) {
     Drop(datagram, DsrDropReason::kSalvageExhausted);
   }
 }

@@ -2,6 +2,7 @@
 // routes learnt from source-routed packets addressed to other nodes, Route
 // Errors heard in passing, and automatic route shortening with gratuitous
 // Route Replies (§3.4.3, §8.4.3).
+#include "dsr-datagram.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/dsr/dsr-routing.h"
@@ -11,32 +12,29 @@
 namespace swarmnet {
 
 void DsrRouting::OnPromiscuous(Packet datagram) {
-  auto ipv = wire::Ipv4View::Check(datagram.Bytes());
-  if (!ipv || ipv->Protocol() != kProtocol) return;
-  auto ip = wire::Ipv4Repr::Parse(*ipv);
-  if (!ip || ip->src == self_) return;
-  auto view = wire::DsrHeaderView::Check(datagram.Bytes().subspan(ipv->HeaderLen()));
-  if (!view) return;
-  auto header = wire::DsrHeaderRepr::Parse(*view);
-  if (!header) return;
+  // Overheard, so not checked by our IPv4 layer: verify the checksum here.
+  auto d = DsrDatagram::Parse(datagram, wire::ChecksumMode::kVerify);
+  if (!d || d->ip.src == self_) return;
+  const wire::Ipv4Repr& ip = d->ip;
+  const wire::DsrHeaderRepr& header = d->header;
 
-  for (const wire::DsrOptionRepr& o : header->options) {
-    if (const auto* rerr = std::get_if<wire::DsrRouteErrorRepr>(&o)) OnRouteError(*rerr, *ip);
+  for (const wire::DsrOptionRepr& o : header.options) {
+    if (const auto* rerr = std::get_if<wire::DsrRouteErrorRepr>(&o)) OnRouteError(*rerr, ip);
   }
   DsrRoute r;
   size_t receiver = 1;
-  if (const auto* sr = header->Find<wire::DsrSourceRouteRepr>()) {
-    r = FullRoute(ip->src, ip->dst, *sr);
+  if (const auto* sr = header.Find<wire::DsrSourceRouteRepr>()) {
+    r = FullRoute(ip.src, ip.dst, *sr);
     receiver = ReceiverIndex(*sr);
   } else {
-    r = {ip->src, ip->dst};
+    r = {ip.src, ip.dst};
   }
   if (receiver == 0 || receiver >= r.size()) return;
   const size_t transmitter = receiver - 1;
   const auto self_at = IndexOf(r, self_);
   if (self_at && *self_at > receiver && config_.gratuitous_replies &&
-      (header->Find<wire::DsrSourceRouteRepr>() == nullptr ||
-       header->Find<wire::DsrSourceRouteRepr>()->salvage == 0)) {
+      (header.Find<wire::DsrSourceRouteRepr>() == nullptr ||
+       header.Find<wire::DsrSourceRouteRepr>()->salvage == 0)) {
     MaybeGratuitousReply(r, transmitter, *self_at);
   }
   if (self_at) return;  // routes through ourselves teach nothing a cache may hold

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "dsr-datagram.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/dsr/dsr-source-route.h"
@@ -181,29 +182,28 @@ bool DsrRouting::Learn(const DsrRoute& route) {
 // --- receiving (addressed to us: broadcast Requests, or we are the IP dst) -----
 
 void DsrRouting::OnLocalDsr(Packet payload, const wire::Ipv4Repr& ip, NetDevice& dev) {
-  auto view = wire::DsrHeaderView::Check(payload.Bytes());
-  if (!view) return Drop(payload, DsrDropReason::kMalformed);
-  auto header = wire::DsrHeaderRepr::Parse(*view);
-  if (!header) return Drop(payload, DsrDropReason::kMalformed);
+  auto d = DsrDatagram::ParsePayload(payload, ip);
+  if (!d) return Drop(payload, DsrDropReason::kMalformed);
   if (ip.src == self_) return;  // our own broadcast echoed back: ignore
+  const wire::DsrHeaderRepr& header = d->header;
 
   // A source-routed packet for us: learn its route back (§8.1.4 last hop).
-  if (const auto* sr = header->Find<wire::DsrSourceRouteRepr>()) {
+  if (const auto* sr = header.Find<wire::DsrSourceRouteRepr>()) {
     if (sr->segments_left != 0) return Drop(payload, DsrDropReason::kNotOnRoute);
     const DsrRoute r = FullRoute(ip.src, ip.dst, *sr);
     LearnAlong(r, r.size() - 1);
-  } else if (header->Find<wire::DsrRouteRequestRepr>() == nullptr && !ip.dst.IsBroadcast()) {
+  } else if (header.Find<wire::DsrRouteRequestRepr>() == nullptr && !ip.dst.IsBroadcast()) {
     Learn({self_, ip.src});  // one hop: the sender is our neighbour
   }
-  ProcessControlOptions(*header, ip, /*final_destination=*/true);
-  if (const auto* rreq = header->Find<wire::DsrRouteRequestRepr>()) {
-    OnRouteRequest(*rreq, *header, ip);
+  ProcessControlOptions(header, ip, /*final_destination=*/true);
+  if (const auto* rreq = header.Find<wire::DsrRouteRequestRepr>()) {
+    OnRouteRequest(*rreq, header, ip);
   }
-  if (header->next_header != wire::kDsrNoNextHeader) {
+  if (!d->IsControl()) {
     // §8.1.4: strip the DSR header and hand the payload to its protocol.
-    const size_t len = view->HeaderLen();
+    const size_t len = d->PayloadOffset();
     wire::Ipv4Repr inner_ip = ip;
-    inner_ip.protocol = header->next_header;
+    inner_ip.protocol = header.next_header;
     inner_ip.payload_len = static_cast<uint16_t>(payload.Size() - len);
     payload.RemoveFront(len);
     ++counters_.data_delivered;
@@ -214,7 +214,7 @@ void DsrRouting::OnLocalDsr(Packet payload, const wire::Ipv4Repr& ip, NetDevice&
 
 bool DsrRouting::RouteInput(Packet datagram, const wire::Ipv4Repr& repr, NetDevice&) {
   if (repr.protocol != kProtocol) return false;  // not source routed: not ours to relay
-  Forward(std::move(datagram), repr);
+  Forward(std::move(datagram));
   return true;
 }
 

@@ -121,7 +121,9 @@ class DsrRouting final : public Ipv4RoutingProtocol {
   bool Salvage(const wire::Ipv4Repr& ip, wire::DsrHeaderRepr header, Packet inner);
 
   // --- dsr-forwarding.cc ---
-  bool Forward(Packet datagram, const wire::Ipv4Repr& ip);
+  // Relays a datagram addressed to another node (RouteInput), parsed anew
+  // from its bytes.
+  bool Forward(Packet datagram);
   // Cache what a packet's route (full route `r`, self at `at`) teaches us.
   void LearnAlong(const DsrRoute& r, size_t at);
   // Processes the Reply/Error options of a packet we relay or receive.
