@@ -2,6 +2,8 @@
 // and a broadcast fan-out to many receivers.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <span>
 #include <vector>
 
 #include "alloc-counter.h"
@@ -10,14 +12,19 @@
 namespace swarmnet {
 namespace {
 
-struct Hdr20 {  // an IPv4-sized header
-  size_t SerializedSize() const { return 20; }
-  void Serialize(std::span<uint8_t> out) const { std::fill(out.begin(), out.end(), uint8_t{0x45}); }
-  static Result<Hdr20> Deserialize(std::span<const uint8_t> in) {
-    if (in.size() < 20) return Unexpected{ParseError::kTruncated};
-    return Hdr20{};
-  }
-};
+// An IPv4-sized header, pushed and popped the way every protocol does it:
+// written into Prepend(n) (a repr's Emit), read from Bytes() and removed with
+// RemoveFront(n) (a view's Check, then the strip).
+constexpr size_t kHeaderLen = 20;
+void PushHeader20(Packet& p) {
+  const std::span<uint8_t> out = p.Prepend(kHeaderLen);
+  std::fill(out.begin(), out.end(), uint8_t{0x45});
+}
+bool PopHeader20(Packet& p) {
+  if (p.Size() < kHeaderLen) return false;  // the length check a view makes
+  p.RemoveFront(kHeaderLen);
+  return true;
+}
 
 void BM_PacketCreate(benchmark::State& state) {
   for (auto _ : state) {
@@ -31,9 +38,9 @@ BENCHMARK(BM_PacketCreate)->Arg(64)->Arg(1500);
 void BM_PacketPushPopHeader(benchmark::State& state) {
   Packet p(1500);
   for (auto _ : state) {
-    p.PushHeader(Hdr20{});
-    auto h = p.PopHeader<Hdr20>();
-    benchmark::DoNotOptimize(h);
+    PushHeader20(p);
+    bool popped = PopHeader20(p);
+    benchmark::DoNotOptimize(popped);
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -57,11 +64,11 @@ void BM_PacketBroadcastFanout(benchmark::State& state) {
   uint64_t deliveries = 0;
   for (auto _ : state) {
     Packet p(1500);
-    p.PushHeader(Hdr20{});
+    PushHeader20(p);
     for (size_t i = 0; i < n; ++i) {
       rx[i] = p;
-      auto h = rx[i].PopHeader<Hdr20>();
-      benchmark::DoNotOptimize(h);
+      bool popped = PopHeader20(rx[i]);
+      benchmark::DoNotOptimize(popped);
     }
     deliveries += n;
   }

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <optional>
+#include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "swarmnet/core/byte-order.h"
@@ -10,25 +13,25 @@
 namespace swarmnet {
 namespace {
 
-// A toy 4-byte header: 16-bit type, 16-bit length, big-endian.
-struct ToyHeader {
-  uint16_t type = 0;
-  uint16_t length = 0;
-  size_t SerializedSize() const { return 4; }
-  void Serialize(std::span<uint8_t> out) const {
-    out[0] = static_cast<uint8_t>(type >> 8);
-    out[1] = static_cast<uint8_t>(type);
-    out[2] = static_cast<uint8_t>(length >> 8);
-    out[3] = static_cast<uint8_t>(length);
-  }
-  static Result<ToyHeader> Deserialize(std::span<const uint8_t> in) {
-    if (in.size() < 4) return Unexpected{ParseError::kTruncated};
-    return ToyHeader{static_cast<uint16_t>(in[0] << 8 | in[1]),
-                     static_cast<uint16_t>(in[2] << 8 | in[3])};
-  }
-  friend bool operator==(const ToyHeader&, const ToyHeader&) = default;
+// A toy 4-byte header (16-bit type, 16-bit length, big-endian), written and
+// read the way protocols do it: into Prepend(n), and from Bytes() before
+// RemoveFront(n).
+constexpr size_t kToyLen = 4;
+void PushToy(Packet& p, uint16_t type, uint16_t length) {
+  std::span<uint8_t> out = p.Prepend(kToyLen);
+  StoreBe16(out.data(), type);
+  StoreBe16(out.data() + 2, length);
+}
+struct Toy {
+  uint16_t type, length;
+  friend bool operator==(const Toy&, const Toy&) = default;
 };
-static_assert(Header<ToyHeader>);
+std::optional<Toy> PopToy(Packet& p) {
+  if (p.Size() < kToyLen) return std::nullopt;
+  const Toy t{LoadBe16(p.Bytes().data()), LoadBe16(p.Bytes().data() + 2)};
+  p.RemoveFront(kToyLen);
+  return t;
+}
 
 struct FlowTag {
   uint32_t flow;
@@ -38,14 +41,14 @@ struct FlowTag {
 TEST(Packet, PushAndPopHeadersWithoutCopying) {
   Packet p(100);
   const uint8_t* payload = p.Bytes().data();
-  p.PushHeader(ToyHeader{0x0800, 104});
+  PushToy(p, 0x0800, 104);
   EXPECT_EQ(p.Size(), 104u);
   EXPECT_EQ(p.Bytes()[0], 0x08);
   EXPECT_EQ(p.Bytes()[1], 0x00);
   EXPECT_EQ(p.Bytes().data() + 4, payload);  // same buffer: pushed into head room
-  auto h = p.PopHeader<ToyHeader>();
+  auto h = PopToy(p);
   ASSERT_TRUE(h);
-  EXPECT_EQ(*h, (ToyHeader{0x0800, 104}));
+  EXPECT_EQ(*h, (Toy{0x0800, 104}));
   EXPECT_EQ(p.Size(), 100u);
   EXPECT_EQ(p.Bytes().data(), payload);
 }
@@ -62,13 +65,14 @@ TEST(Packet, TrailersAtTheBack) {
   EXPECT_EQ(p.Bytes()[2], 3);
 }
 
-TEST(Packet, PopOfTruncatedHeaderFailsAndLeavesPacket) {
+TEST(Packet, RemovingMoreThanThePacketThrowsAndLeavesIt) {
   Packet p = Packet::FromBytes(std::vector<uint8_t>{1, 2, 3});
-  auto h = p.PopHeader<ToyHeader>();
-  EXPECT_FALSE(h);
-  EXPECT_EQ(h.error(), ParseError::kTruncated);
+  EXPECT_FALSE(PopToy(p));
   EXPECT_EQ(p.Size(), 3u);
   EXPECT_THROW(p.RemoveFront(4), std::out_of_range);
+  EXPECT_THROW(p.RemoveBack(4), std::out_of_range);
+  EXPECT_EQ(p.Size(), 3u);
+  EXPECT_EQ(p.Bytes()[0], 1);
 }
 
 TEST(Packet, CopiesShareTheBufferUntilWritten) {
@@ -94,8 +98,8 @@ TEST(Packet, CopiesShareTheBufferUntilWritten) {
 TEST(Packet, PushOnSharedPacketCopiesAndKeepsOthersIntact) {
   Packet a = Packet::FromBytes(std::vector<uint8_t>{9, 9});
   Packet b = a;
-  b.PushHeader(ToyHeader{1, 2});
-  a.PushHeader(ToyHeader{3, 4});
+  PushToy(b, 1, 2);
+  PushToy(a, 3, 4);
   EXPECT_EQ(b.Size(), 6u);
   EXPECT_EQ(a.Size(), 6u);
   EXPECT_EQ(b.Bytes()[1], 1);
@@ -106,7 +110,7 @@ TEST(Packet, PushOnSharedPacketCopiesAndKeepsOthersIntact) {
 
 TEST(Packet, GrowsBeyondHeadroomAndTailroom) {
   Packet p(10, /*headroom=*/2, /*tailroom=*/0);
-  p.PushHeader(ToyHeader{5, 6});
+  PushToy(p, 5, 6);
   auto t = p.Append(20);
   EXPECT_EQ(t.size(), 20u);
   EXPECT_EQ(p.Size(), 34u);
@@ -145,7 +149,7 @@ TEST(Packet, DefaultPacketIsEmptyAndUsable) {
   Packet p;
   EXPECT_EQ(p.Size(), 0u);
   EXPECT_EQ(p.UseCount(), 0u);
-  p.PushHeader(ToyHeader{1, 1});
+  PushToy(p, 1, 1);
   EXPECT_EQ(p.Size(), 4u);
 }
 

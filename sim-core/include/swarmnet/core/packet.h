@@ -2,7 +2,10 @@
 // head room and tail room.
 //
 // - Headers are pushed and popped at the front, trailers (FCS) at the back,
-//   by moving the window: no copying while there is room.
+//   by moving the window: no copying while there is room. A protocol writes
+//   its header into Prepend(n) with its wire repr's Emit and reads it with
+//   its wire view over Bytes() before RemoveFront(n) (see routing/wire and
+//   wifi/wire); the packet itself knows no header types.
 // - Copies share the buffer (copy-on-write): a broadcast handed to 50
 //   receivers is one buffer with 50 references; each receiver pops headers by
 //   moving its own window. Bytes are copied only when a holder writes while
@@ -19,7 +22,6 @@
 #include <span>
 #include <utility>
 
-#include "swarmnet/core/header.h"
 #include "swarmnet/core/packet-tags.h"
 
 namespace swarmnet {
@@ -69,23 +71,6 @@ class Packet {
   // Shrinks the window; never copies. Throws std::out_of_range if n > Size().
   void RemoveFront(size_t n);
   void RemoveBack(size_t n);
-
-  template <Header H>
-  void PushHeader(const H& h) {
-    h.Serialize(Prepend(h.SerializedSize()));
-  }
-  // Parses a header at the front without removing it.
-  template <Header H>
-  Result<H> PeekHeader() const {
-    return H::Deserialize(Bytes());
-  }
-  // Parses and removes a header; on error the packet is left unchanged.
-  template <Header H>
-  Result<H> PopHeader() {
-    Result<H> h = H::Deserialize(Bytes());
-    if (h) RemoveFront(h->SerializedSize());
-    return h;
-  }
 
   uint64_t Uid() const { return buf_ != nullptr ? buf_->uid : 0; }
   void SetUid(uint64_t uid);
