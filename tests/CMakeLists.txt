@@ -37,6 +37,11 @@ target_link_libraries(swarmnet-swarm-tests PRIVATE swarmnet::experiment)
 target_include_directories(swarmnet-experiment-tests PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
 target_compile_definitions(swarmnet-experiment-tests PRIVATE
   SWARMNET_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/examples/scenarios")
+# White-box tests of a module's internals (headers under <module>/src, not
+# installed) include them as "<folder>/<file>.h".
+if(TARGET swarmnet-routing-tests)
+  target_include_directories(swarmnet-routing-tests PRIVATE ${PROJECT_SOURCE_DIR}/routing/src)
+endif()
 
 # Example scripts: exit codes of the command-line contract.
 if(SWARMNET_BUILD_EXAMPLES)

@@ -38,7 +38,7 @@ ParseError OptionError(const std::vector<uint8_t>& bytes) {
 }
 
 TEST(DsrOptionTest, RouteRequest) {
-  const DsrRouteRequest rreq{
+  const DsrRouteRequestRepr rreq{
       .identification = 0x1234, .target = Node(9), .addresses = {Node(1), Node(2)}};
   const std::vector<uint8_t> expected = {
       0x01, 0x0e,              // type 1, Opt Data Len 6 + 4*2 = 14
@@ -48,15 +48,15 @@ TEST(DsrOptionTest, RouteRequest) {
       0x0a, 0x00, 0x00, 0x02,  // Address[2]
   };
   EXPECT_EQ(EmitOption(rreq), expected);
-  EXPECT_EQ(ParseOption<DsrRouteRequest>(expected), rreq);
+  EXPECT_EQ(ParseOption<DsrRouteRequestRepr>(expected), rreq);
   // The source's own request lists no addresses yet.
-  const DsrRouteRequest first{.identification = 1, .target = Node(9)};
+  const DsrRouteRequestRepr first{.identification = 1, .target = Node(9)};
   EXPECT_EQ(EmitOption(first).size(), 8u);
-  EXPECT_EQ(ParseOption<DsrRouteRequest>(EmitOption(first)), first);
+  EXPECT_EQ(ParseOption<DsrRouteRequestRepr>(EmitOption(first)), first);
 }
 
 TEST(DsrOptionTest, RouteReply) {
-  const DsrRouteReply rrep{.last_hop_external = true, .addresses = {Node(1), Node(5), Node(9)}};
+  const DsrRouteReplyRepr rrep{.last_hop_external = true, .addresses = {Node(1), Node(5), Node(9)}};
   const std::vector<uint8_t> expected = {
       0x02, 0x0d,              // type 2, Opt Data Len 1 + 4*3 = 13
       0x80,                    // L = 1, Reserved 0
@@ -65,18 +65,18 @@ TEST(DsrOptionTest, RouteReply) {
       0x0a, 0x00, 0x00, 0x09,  // Address[3]
   };
   EXPECT_EQ(EmitOption(rrep), expected);
-  EXPECT_EQ(ParseOption<DsrRouteReply>(expected), rrep);
+  EXPECT_EQ(ParseOption<DsrRouteReplyRepr>(expected), rrep);
   auto reserved_set = expected;
   reserved_set[2] = 0x7F;  // reserved bits are ignored on receipt; L = 0
-  EXPECT_FALSE(ParseOption<DsrRouteReply>(reserved_set).last_hop_external);
+  EXPECT_FALSE(ParseOption<DsrRouteReplyRepr>(reserved_set).last_hop_external);
 }
 
 TEST(DsrOptionTest, RouteErrorNodeUnreachable) {
-  const DsrRouteError rerr{.error_type = DsrRouteError::kNodeUnreachable,
-                           .salvage = 3,
-                           .error_source = Node(5),
-                           .error_destination = Node(1),
-                           .unreachable_node = Node(7)};
+  const DsrRouteErrorRepr rerr{.error_type = DsrRouteErrorRepr::kNodeUnreachable,
+                               .salvage = 3,
+                               .error_source = Node(5),
+                               .error_destination = Node(1),
+                               .unreachable_node = Node(7)};
   const std::vector<uint8_t> expected = {
       0x03, 0x0e,              // type 3, Opt Data Len 10 + 4 = 14
       0x01,                    // Error Type NODE_UNREACHABLE
@@ -86,40 +86,40 @@ TEST(DsrOptionTest, RouteErrorNodeUnreachable) {
       0x0a, 0x00, 0x00, 0x07,  // Unreachable Node Address (§6.4.1)
   };
   EXPECT_EQ(EmitOption(rerr), expected);
-  EXPECT_EQ(ParseOption<DsrRouteError>(expected), rerr);
+  EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(expected), rerr);
 }
 
 TEST(DsrOptionTest, RouteErrorOtherTypes) {
-  const DsrRouteError unsupported{.error_type = DsrRouteError::kOptionNotSupported,
-                                  .error_source = Node(2),
-                                  .error_destination = Node(1),
-                                  .unsupported_option = 0x85};
+  const DsrRouteErrorRepr unsupported{.error_type = DsrRouteErrorRepr::kOptionNotSupported,
+                                      .error_source = Node(2),
+                                      .error_destination = Node(1),
+                                      .unsupported_option = 0x85};
   const auto bytes = EmitOption(unsupported);
   ASSERT_EQ(bytes.size(), 13u);
   EXPECT_EQ(bytes[1], 11);  // 10 + 1
   EXPECT_EQ(bytes[12], 0x85);
-  EXPECT_EQ(ParseOption<DsrRouteError>(bytes), unsupported);
+  EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(bytes), unsupported);
 
-  const DsrRouteError flow{.error_type = DsrRouteError::kFlowStateNotSupported,
-                           .error_source = Node(2),
-                           .error_destination = Node(1)};
+  const DsrRouteErrorRepr flow{.error_type = DsrRouteErrorRepr::kFlowStateNotSupported,
+                               .error_source = Node(2),
+                               .error_destination = Node(1)};
   EXPECT_EQ(EmitOption(flow).size(), 12u);
-  EXPECT_EQ(ParseOption<DsrRouteError>(EmitOption(flow)), flow);
+  EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(EmitOption(flow)), flow);
 
   // Unknown error types (e.g. §7.3.1 UNKNOWN_FLOW = 129) keep their bytes.
-  const DsrRouteError unknown{.error_type = 129,
-                              .error_source = Node(2),
-                              .error_destination = Node(1),
-                              .other_type_specific = {10, 0, 0, 9, 0x00, 0x2a}};
-  EXPECT_EQ(ParseOption<DsrRouteError>(EmitOption(unknown)), unknown);
+  const DsrRouteErrorRepr unknown{.error_type = 129,
+                                  .error_source = Node(2),
+                                  .error_destination = Node(1),
+                                  .other_type_specific = {10, 0, 0, 9, 0x00, 0x2a}};
+  EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(EmitOption(unknown)), unknown);
 }
 
 TEST(DsrOptionTest, AckRequestAndAck) {
-  const DsrAckRequest req{.identification = 0xabcd};
+  const DsrAckRequestRepr req{.identification = 0xabcd};
   EXPECT_EQ(EmitOption(req), (std::vector<uint8_t>{0xa0, 0x02, 0xab, 0xcd}));  // type 160
-  EXPECT_EQ(ParseOption<DsrAckRequest>(EmitOption(req)), req);
+  EXPECT_EQ(ParseOption<DsrAckRequestRepr>(EmitOption(req)), req);
 
-  const DsrAck ack{.identification = 7, .ack_source = Node(2), .ack_destination = Node(1)};
+  const DsrAckRepr ack{.identification = 7, .ack_source = Node(2), .ack_destination = Node(1)};
   const std::vector<uint8_t> expected = {
       0x20, 0x0a,              // type 32, Opt Data Len 10
       0x00, 0x07,              // Identification
@@ -127,15 +127,15 @@ TEST(DsrOptionTest, AckRequestAndAck) {
       0x0a, 0x00, 0x00, 0x01,  // ACK Destination Address
   };
   EXPECT_EQ(EmitOption(ack), expected);
-  EXPECT_EQ(ParseOption<DsrAck>(expected), ack);
+  EXPECT_EQ(ParseOption<DsrAckRepr>(expected), ack);
 }
 
 TEST(DsrOptionTest, SourceRoute) {
-  const DsrSourceRoute sr{.first_hop_external = false,
-                          .last_hop_external = true,
-                          .salvage = 5,
-                          .segments_left = 2,
-                          .addresses = {Node(2), Node(3), Node(4)}};
+  const DsrSourceRouteRepr sr{.first_hop_external = false,
+                              .last_hop_external = true,
+                              .salvage = 5,
+                              .segments_left = 2,
+                              .addresses = {Node(2), Node(3), Node(4)}};
   const std::vector<uint8_t> expected = {
       0x60, 0x0e,  // type 96, Opt Data Len 2 + 4*3 = 14
       // F=0 L=1 Reservd=0000 Salvage=0101 Segs Left=000010:
@@ -145,10 +145,10 @@ TEST(DsrOptionTest, SourceRoute) {
       0x0a, 0x00, 0x00, 0x04,              // Address[3]
   };
   EXPECT_EQ(EmitOption(sr), expected);
-  EXPECT_EQ(ParseOption<DsrSourceRoute>(expected), sr);
+  EXPECT_EQ(ParseOption<DsrSourceRouteRepr>(expected), sr);
 
   // Each field alone, to catch a shifted mask.
-  auto bits = [](const DsrSourceRoute& s) {
+  auto bits = [](const DsrSourceRouteRepr& s) {
     const auto b = EmitOption(s);
     return static_cast<uint16_t>((b[2] << 8) | b[3]);
   };
@@ -157,14 +157,131 @@ TEST(DsrOptionTest, SourceRoute) {
   EXPECT_EQ(bits({.salvage = 15}), 0x03C0);
   std::vector<Ipv4Address> many(63, Node(1));
   EXPECT_EQ(bits({.segments_left = 63, .addresses = many}), 0x003F);
-  EXPECT_EQ(EmitOption(DsrSourceRoute{.addresses = many})[1], 254);
+  EXPECT_EQ(EmitOption(DsrSourceRouteRepr{.addresses = many})[1], 254);
+}
+
+TEST(DsrOptionTest, TypedViewsReadTheFigures) {
+  // The views read the hand-assembled bytes of the tests above field by field.
+  const std::vector<uint8_t> sr_bytes = {0x60, 0x0e, 0x41, 0x42, 10, 0, 0, 2,
+                                         10,   0,    0,    3,    10, 0, 0, 4};
+  auto sr = DsrSourceRouteView::Check(*DsrOptionView::Check(sr_bytes));
+  ASSERT_TRUE(sr);
+  EXPECT_EQ(sr->Type(), dsr_option_type::kSourceRoute);
+  EXPECT_FALSE(sr->FirstHopExternal());
+  EXPECT_TRUE(sr->LastHopExternal());
+  EXPECT_EQ(sr->Salvage(), 5);
+  EXPECT_EQ(sr->SegmentsLeft(), 2);
+  ASSERT_EQ(sr->AddressCount(), 3u);
+  EXPECT_EQ(sr->Address(0), Node(2));
+  EXPECT_EQ(sr->Address(2), Node(4));
+
+  const std::vector<uint8_t> rerr_bytes = {0x03, 0x0e, 0x01, 0xF3, 10, 0, 0, 5,
+                                           10,   0,    0,    1,    10, 0, 0, 7};
+  auto rerr = DsrRouteErrorView::Check(*DsrOptionView::Check(rerr_bytes));
+  ASSERT_TRUE(rerr);
+  EXPECT_EQ(rerr->ErrorType(), DsrRouteErrorRepr::kNodeUnreachable);
+  EXPECT_EQ(rerr->Salvage(), 3);  // the reserved nibble is not salvage
+  EXPECT_EQ(rerr->ErrorSource(), Node(5));
+  EXPECT_EQ(rerr->ErrorDestination(), Node(1));
+  EXPECT_EQ(rerr->UnreachableNode(), Node(7));
+
+  // A typed check refuses an Opt Data Len its layout cannot have.
+  const std::vector<uint8_t> short_ack = {0x20, 0x02, 0x00, 0x07};
+  EXPECT_EQ(DsrAckView::Check(*DsrOptionView::Check(short_ack)).error(), ParseError::kMalformed);
+  EXPECT_TRUE(DsrAckRequestView::Check(*DsrOptionView::Check(short_ack)));
+}
+
+TEST(DsrOptionTest, SettersRoundTripThroughParse) {
+  // Every option written field by field through its mutable view parses to
+  // the repr whose Emit writes the same bytes.
+  std::vector<uint8_t> rreq_bytes(DsrRouteRequestRepr{.addresses = {Node(1)}}.BufferLen(), 0);
+  rreq_bytes[0] = dsr_option_type::kRouteRequest;
+  rreq_bytes[1] = static_cast<uint8_t>(rreq_bytes.size() - 2);
+  auto rreq = DsrRouteRequestMutView::Check(*DsrOptionMutView::Check(rreq_bytes));
+  ASSERT_TRUE(rreq);
+  rreq->SetIdentification(0xBEEF);
+  rreq->SetTarget(Node(9));
+  rreq->SetAddress(0, Node(1));
+  const DsrRouteRequestRepr rreq_repr{
+      .identification = 0xBEEF, .target = Node(9), .addresses = {Node(1)}};
+  EXPECT_EQ(ParseOption<DsrRouteRequestRepr>(rreq_bytes), rreq_repr);
+  EXPECT_EQ(EmitOption(rreq_repr), rreq_bytes);
+
+  std::vector<uint8_t> rrep_bytes = {0x02, 0x05, 0x7F, 0, 0, 0, 0};  // reserved bits set
+  auto rrep = DsrRouteReplyMutView::Check(*DsrOptionMutView::Check(rrep_bytes));
+  ASSERT_TRUE(rrep);
+  rrep->SetLastHopExternal(true);
+  rrep->ClearReserved();
+  rrep->SetAddress(0, Node(3));
+  const DsrRouteReplyRepr rrep_repr{.last_hop_external = true, .addresses = {Node(3)}};
+  EXPECT_EQ(ParseOption<DsrRouteReplyRepr>(rrep_bytes), rrep_repr);
+  EXPECT_EQ(EmitOption(rrep_repr), rrep_bytes);
+
+  std::vector<uint8_t> ack_bytes = {0x20, 0x0a, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  auto ack = DsrAckMutView::Check(*DsrOptionMutView::Check(ack_bytes));
+  ASSERT_TRUE(ack);
+  ack->SetIdentification(7);
+  ack->SetAckSource(Node(2));
+  ack->SetAckDestination(Node(1));
+  const DsrAckRepr ack_repr{.identification = 7, .ack_source = Node(2), .ack_destination = Node(1)};
+  EXPECT_EQ(ParseOption<DsrAckRepr>(ack_bytes), ack_repr);
+  EXPECT_EQ(EmitOption(ack_repr), ack_bytes);
+
+  std::vector<uint8_t> rerr_bytes = {0x03, 0x0b, 0, 0xF0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  auto rerr = DsrRouteErrorMutView::Check(*DsrOptionMutView::Check(rerr_bytes));
+  ASSERT_TRUE(rerr);
+  rerr->SetErrorType(DsrRouteErrorRepr::kOptionNotSupported);
+  rerr->SetSalvage(0x1F);  // masked to 4 bits, reserved nibble kept...
+  EXPECT_EQ(rerr_bytes[3], 0xFF);
+  rerr->ClearReserved();  // ...until cleared
+  rerr->SetErrorSource(Node(2));
+  rerr->SetErrorDestination(Node(1));
+  rerr->SetUnsupportedOption(0x85);
+  const DsrRouteErrorRepr rerr_repr{.error_type = DsrRouteErrorRepr::kOptionNotSupported,
+                                    .salvage = 0x0F,
+                                    .error_source = Node(2),
+                                    .error_destination = Node(1),
+                                    .unsupported_option = 0x85};
+  EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(rerr_bytes), rerr_repr);
+  EXPECT_EQ(EmitOption(rerr_repr), rerr_bytes);
+}
+
+TEST(DsrOptionTest, SegmentsLeftRewriteInPlace) {
+  const DsrSourceRouteRepr sr{.first_hop_external = true,
+                              .last_hop_external = true,
+                              .salvage = 9,
+                              .segments_left = 3,
+                              .addresses = {Node(2), Node(3), Node(4)}};
+  auto bytes = EmitOption(sr);
+  bytes[2] |= 0x3C;  // set the reserved bits: the rewrite must keep them
+  auto view = DsrSourceRouteMutView::Check(*DsrOptionMutView::Check(bytes));
+  ASSERT_TRUE(view);
+  DsrSourceRouteRepr expected = sr;
+  for (int left = 3; left > 0; --left) {
+    ASSERT_TRUE(view->DecrementSegmentsLeft());
+    expected.segments_left = static_cast<uint8_t>(left - 1);
+    EXPECT_EQ(view->SegmentsLeft(), left - 1);
+    EXPECT_EQ(ParseOption<DsrSourceRouteRepr>(bytes), expected);
+    auto reemitted = EmitOption(expected);
+    reemitted[2] |= 0x3C;
+    EXPECT_EQ(bytes, reemitted);  // only the Segs Left bits changed
+  }
+  const auto at_zero = bytes;
+  EXPECT_FALSE(view->DecrementSegmentsLeft());
+  EXPECT_EQ(bytes, at_zero);
+  // SetSegmentsLeft masks to the field's 6 bits and touches nothing else.
+  view->SetSegmentsLeft(0xFF);
+  EXPECT_EQ(view->SegmentsLeft(), 0x3F);
+  EXPECT_EQ(view->Salvage(), 9);
+  EXPECT_TRUE(view->FirstHopExternal());
+  EXPECT_TRUE(view->LastHopExternal());
 }
 
 TEST(DsrOptionTest, Padding) {
-  EXPECT_EQ(EmitOption(DsrPad1{}), (std::vector<uint8_t>{224}));
-  EXPECT_EQ(EmitOption(DsrPadN{.data_len = 3}), (std::vector<uint8_t>{0, 3, 0, 0, 0}));
-  EXPECT_EQ(ParseOption<DsrPadN>({0, 2, 0, 0}).data_len, 2);
-  EXPECT_EQ(ParseOption<DsrPadN>({0, 0}).data_len, 0);
+  EXPECT_EQ(EmitOption(DsrPad1Repr{}), (std::vector<uint8_t>{224}));
+  EXPECT_EQ(EmitOption(DsrPadNRepr{.data_len = 3}), (std::vector<uint8_t>{0, 3, 0, 0, 0}));
+  EXPECT_EQ(ParseOption<DsrPadNRepr>({0, 2, 0, 0}).data_len, 2);
+  EXPECT_EQ(ParseOption<DsrPadNRepr>({0, 0}).data_len, 0);
 }
 
 TEST(DsrOptionTest, UnknownOptionActionsFollowRfc4728Section6_1) {
@@ -187,12 +304,12 @@ TEST(DsrOptionTest, UnknownOptionActionsFollowRfc4728Section6_1) {
   EXPECT_TRUE(UnknownOptionWantsRouteError(dsr_option_type::kTimeout));
 
   // The flow-state Timeout option (§7.2.1) is not implemented: kept verbatim.
-  auto timeout = ParseOption<DsrUnknownOption>({128, 2, 0x01, 0x2c});
+  auto timeout = ParseOption<DsrUnknownOptionRepr>({128, 2, 0x01, 0x2c});
   EXPECT_EQ(timeout.type, 128);
   EXPECT_EQ(timeout.data, (std::vector<uint8_t>{0x01, 0x2c}));
   EXPECT_EQ(timeout.Action(), DsrUnknownOptionAction::kIgnore);
   EXPECT_EQ(EmitOption(timeout), (std::vector<uint8_t>{128, 2, 0x01, 0x2c}));
-  auto marked = ParseOption<DsrUnknownOption>({0x45, 1, 0x00});
+  auto marked = ParseOption<DsrUnknownOptionRepr>({0x45, 1, 0x00});
   marked.Mark();
   EXPECT_EQ(EmitOption(marked), (std::vector<uint8_t>{0x45, 1, 0x80}));
 }
@@ -218,9 +335,10 @@ TEST(DsrOptionTest, MalformedOptions) {
 // ---- The DSR Options header ----
 
 TEST(DsrHeaderTest, EmitIsByteExact) {
-  const DsrHeaderRepr h{.next_header = 17,
-                        .options = {DsrAckRequest{.identification = 0x0102},
-                                    DsrSourceRoute{.segments_left = 1, .addresses = {Node(2)}}}};
+  const DsrHeaderRepr h{
+      .next_header = 17,
+      .options = {DsrAckRequestRepr{.identification = 0x0102},
+                  DsrSourceRouteRepr{.segments_left = 1, .addresses = {Node(2)}}}};
   const std::vector<uint8_t> expected = {
       0x11, 0x00, 0x00, 0x0c,  // Next Header UDP, F = 0, Payload Length 12
       0xa0, 0x02, 0x01, 0x02,  // Ack Request
@@ -233,15 +351,47 @@ TEST(DsrHeaderTest, EmitIsByteExact) {
   EXPECT_EQ(out, expected);
 }
 
+TEST(DsrHeaderTest, EmitOverGarbageAndMutableOptions) {
+  const DsrHeaderRepr h{
+      .next_header = 17,
+      .options = {DsrAckRequestRepr{.identification = 0x0102},
+                  DsrSourceRouteRepr{.segments_left = 1, .addresses = {Node(2)}}}};
+  std::vector<uint8_t> out(h.BufferLen() + 2, 0xFF);
+  h.Emit(out);
+  EXPECT_EQ(out[1], 0x00);              // F and the reserved bits written as zero
+  EXPECT_EQ(out[h.BufferLen()], 0xFF);  // nothing past the header
+  auto back = DsrHeaderRepr::Parse(*DsrHeaderView::Check(out));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(*back, h);
+
+  // The options of a mutable header are mutable views: a relay's rewrite.
+  auto v = DsrHeaderMutView::Check(out);
+  ASSERT_TRUE(v);
+  for (DsrOptionMutView o : v->Options()) {
+    if (o.Type() == dsr_option_type::kSourceRoute) {
+      ASSERT_TRUE(DsrSourceRouteMutView::Check(o)->DecrementSegmentsLeft());
+    }
+  }
+  DsrHeaderRepr relayed = h;
+  relayed.Find<DsrSourceRouteRepr>()->segments_left = 0;
+  EXPECT_EQ(*DsrHeaderRepr::Parse(*DsrHeaderView::Check(out)), relayed);
+  // The fixed portion's setters.
+  v->SetNextHeader(kDsrNoNextHeader);
+  v->SetFlowState(true);
+  EXPECT_EQ(DsrHeaderView::Check(out).error(), ParseError::kUnsupported);
+  v->SetFlowState(false);
+  EXPECT_EQ(DsrHeaderView::Check(out)->NextHeader(), kDsrNoNextHeader);
+}
+
 TEST(DsrHeaderTest, ParseIterateAndRoundTrip) {
   const DsrHeaderRepr h{
       .next_header = kDsrNoNextHeader,
       .options = {
-          DsrRouteRequest{.identification = 9, .target = Node(4), .addresses = {Node(1)}},
-          DsrPad1{}, DsrPadN{.data_len = 1},
-          DsrRouteError{
+          DsrRouteRequestRepr{.identification = 9, .target = Node(4), .addresses = {Node(1)}},
+          DsrPad1Repr{}, DsrPadNRepr{.data_len = 1},
+          DsrRouteErrorRepr{
               .error_source = Node(3), .error_destination = Node(1), .unreachable_node = Node(4)},
-          DsrUnknownOption{.type = 0x85, .data = {1, 2, 3}}}};
+          DsrUnknownOptionRepr{.type = 0x85, .data = {1, 2, 3}}}};
   std::vector<uint8_t> bytes(h.BufferLen() + 3);
   h.Emit(bytes);
   bytes[h.BufferLen()] = 0xAA;  // payload after the header
@@ -258,9 +408,9 @@ TEST(DsrHeaderTest, ParseIterateAndRoundTrip) {
   auto back = DsrHeaderRepr::Parse(*v);
   ASSERT_TRUE(back);
   EXPECT_EQ(*back, h);
-  ASSERT_NE(back->Find<DsrRouteError>(), nullptr);
-  EXPECT_EQ(back->Find<DsrRouteError>()->unreachable_node, Node(4));
-  EXPECT_EQ(back->Find<DsrAck>(), nullptr);
+  ASSERT_NE(back->Find<DsrRouteErrorRepr>(), nullptr);
+  EXPECT_EQ(back->Find<DsrRouteErrorRepr>()->unreachable_node, Node(4));
+  EXPECT_EQ(back->Find<DsrAckRepr>(), nullptr);
 }
 
 TEST(DsrHeaderTest, EmptyOptionsAndCheckErrors) {
