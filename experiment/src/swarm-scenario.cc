@@ -97,9 +97,6 @@ void SwarmScenario::Validate() const {
   if (!(inband_window > 0 && inband_window < snapshot)) {
     Bad("exchange.inband_window", "must be in (0, run.snapshot)");
   }
-  if (standard != "80211b" && standard != "80211a" && standard != "80211g") {
-    Bad("radio.standard", "must be one of 80211b, 80211a, 80211g (got \"" + standard + "\")");
-  }
   Positive(data_rate_mbps, "radio.data_rate_mbps");
   Positive(control_rate_mbps, "radio.control_rate_mbps");
   NonNegative(log_distance_exponent, "radio.log_distance_exponent");

@@ -28,33 +28,12 @@ namespace swarmnet {
 
 namespace {
 
-WifiStandard StandardOf(const std::string& s) {
-  if (s == "80211a") return WifiStandard::k80211a;
-  if (s == "80211g") return WifiStandard::k80211g;
-  return WifiStandard::k80211b;
-}
-
 // One node_stats row per counter, named by the counters' own field table.
 template <DescribedCounters C>
 void AddStats(SwarmResult& r, uint32_t node, const char* layer, const C& c) {
   ForEachCounter(c, [&](std::string_view name, uint64_t v) {
     r.node_stats.push_back({node, layer, std::string(name), static_cast<double>(v)});
   });
-}
-
-void AddMacStats(SwarmResult& r, uint32_t node, const DcfMac::Counters& c) {
-  auto add = [&](const char* name, uint64_t v) {
-    r.node_stats.push_back({node, "mac", name, static_cast<double>(v)});
-  };
-  add("data_tx", c.data_tx);
-  add("broadcast_tx", c.broadcast_tx);
-  add("unicast_delivered", c.unicast_delivered);
-  add("retries", c.retries);
-  add("ack_timeouts", c.ack_timeouts);
-  add("drop_queue_full", c.drop_queue_full);
-  add("drop_retry_limit", c.drop_retry_limit);
-  add("rx_data", c.rx_data);
-  add("rx_errors", c.rx_errors);
 }
 
 }  // namespace
@@ -138,7 +117,7 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   channel.shadowing_sigma_db = sc.shadowing_sigma_db;
   channel.obstacles = sc.obstruction ? &world.obstacles() : nullptr;
   WifiHelper wifi;
-  wifi.standard = StandardOf(sc.standard);
+  wifi.standard = sc.standard;
   wifi.rate_mbps = sc.data_rate_mbps;
   wifi.phy.tx_power_dbm = sc.tx_power_dbm;
   wifi.mac.rts_threshold = sc.rts_cts ? 0 : 65535;
@@ -253,7 +232,7 @@ SwarmResult SwarmSimulation::Run(const SwarmProgress& progress) {
     }
   }
   for (uint32_t i = 0; i <= n; ++i) {
-    AddMacStats(result, i, st.devices[i]->Mac().GetCounters());
+    AddStats(result, i, "mac", st.devices[i]->Mac().GetCounters());
     AddStats(result, i, "dsr", DsrHelper::Get(st.all[i]).GetCounters());
   }
   // The controller's counters (whole swarm) sit on the server node's row.

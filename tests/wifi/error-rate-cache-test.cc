@@ -1,4 +1,4 @@
-#include "swarmnet/wifi/phy/error-rate-cache.h"
+#include "swarmnet/wifi/detail/error-rate-cache.h"
 
 #include <gtest/gtest.h>
 

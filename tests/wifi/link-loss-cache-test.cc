@@ -1,4 +1,4 @@
-#include "swarmnet/wifi/channel/link-loss-cache.h"
+#include "swarmnet/wifi/detail/link-loss-cache.h"
 
 #include <gtest/gtest.h>
 

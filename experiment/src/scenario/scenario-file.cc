@@ -31,7 +31,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using Ref =
     std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*, std::string*,
-                 Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*, ExchangeMode*>;
+                 Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*, ExchangeMode*,
+                 WifiStandard*>;
 
 // Allowed interval of a number (closed unless *_open).
 struct Range {
@@ -150,7 +151,7 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
        "inband: UDP port of the broadcasts"},
       {"exchange.inband_window", SN_REF(S, s.inband_window), kPositive,
        "inband: exchange happens in [slot, slot + window) [s]"},
-      {"radio.standard", SN_REF(S, s.standard), kAny, "802.11 PHY", "80211b|80211a|80211g"},
+      {"radio.standard", SN_REF(S, s.standard), kAny, "802.11 PHY"},
       {"radio.data_rate_mbps", SN_REF(S, s.data_rate_mbps), kPositive,
        "unicast data rate [Mbit/s], one of the standard's rates"},
       {"radio.control_rate_mbps", SN_REF(S, s.control_rate_mbps), kPositive,

@@ -4,7 +4,7 @@
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/dsr/dsr-routing.h"
-#include "swarmnet/routing/dsr/dsr-source-route.h"
+#include "dsr-source-route.h"
 #include "swarmnet/routing/ipv4/ipv4.h"
 
 namespace swarmnet {
@@ -47,7 +47,8 @@ bool DsrRouting::Forward(Packet datagram) {
     counters_.data_header_bytes_tx += d->dsr_header_len;
   }
   if (!ipv4_->Forward(std::move(datagram), r[at + 1], 0)) {
-    ++counters_.drops[static_cast<size_t>(DsrDropReason::kTransmitFailed)];
+    // IPv4 has traced the datagram itself; ours went with it.
+    Drop(Packet(), DsrDropReason::kTransmitFailed);
     return false;
   }
   FlushSendBuffer();

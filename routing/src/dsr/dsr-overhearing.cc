@@ -6,7 +6,7 @@
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/dsr/dsr-routing.h"
-#include "swarmnet/routing/dsr/dsr-source-route.h"
+#include "dsr-source-route.h"
 #include "swarmnet/routing/ipv4/ipv4.h"
 
 namespace swarmnet {

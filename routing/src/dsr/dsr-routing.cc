@@ -7,7 +7,7 @@
 #include "dsr-datagram.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
-#include "swarmnet/routing/dsr/dsr-source-route.h"
+#include "dsr-source-route.h"
 #include "swarmnet/routing/ipv4/ipv4.h"
 #include "swarmnet/routing/wire/arp.h"
 
@@ -162,7 +162,8 @@ bool DsrRouting::TransmitDsr(Packet dsr_payload, wire::Ipv4Repr ip, Ipv4Address 
     counters_.control_bytes_tx += wire::Ipv4Repr::kHeaderLen + dsr_payload.Size();
   }
   if (!ipv4_->Transmit(std::move(dsr_payload), ip, next_hop, 0)) {
-    ++counters_.drops[static_cast<size_t>(DsrDropReason::kTransmitFailed)];
+    // IPv4 has traced the datagram itself; ours went with it.
+    Drop(Packet(), DsrDropReason::kTransmitFailed);
     return false;
   }
   return true;

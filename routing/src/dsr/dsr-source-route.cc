@@ -1,4 +1,4 @@
-#include "swarmnet/routing/dsr/dsr-source-route.h"
+#include "dsr-source-route.h"
 
 #include <algorithm>
 

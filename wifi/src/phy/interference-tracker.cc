@@ -1,4 +1,4 @@
-#include "swarmnet/wifi/phy/interference-tracker.h"
+#include "swarmnet/wifi/detail/interference-tracker.h"
 
 #include <algorithm>
 #include <cmath>

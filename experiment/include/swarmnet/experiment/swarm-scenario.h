@@ -18,6 +18,7 @@
 #include "swarmnet/core/geometry/rect.h"
 #include "swarmnet/core/geometry/vec2.h"
 #include "swarmnet/routing/dsr/dsr-config.h"
+#include "swarmnet/wifi/phy/wifi-mode.h"
 #include "swarmnet/swarm/knowledge-exchange.h"
 
 namespace swarmnet {
@@ -97,7 +98,7 @@ struct SwarmScenario {
   double inband_window = 0.1;    // inband: the exchange happens in [slot, slot + window)
 
   // --- radio stack ---
-  std::string standard = "80211b";  // 80211b | 80211a | 80211g
+  WifiStandard standard = WifiStandard::k80211b;
   double data_rate_mbps = 11;
   double control_rate_mbps = 1;  // ideal exchange decodability and broadcasts
   double tx_power_dbm = 16.0206;

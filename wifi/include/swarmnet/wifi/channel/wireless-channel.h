@@ -24,7 +24,7 @@
 #include "swarmnet/core/mobility-model.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/core/traced-callback.h"
-#include "swarmnet/wifi/channel/link-loss-cache.h"
+#include "swarmnet/wifi/detail/link-loss-cache.h"
 #include "swarmnet/wifi/phy/wifi-phy.h"
 #include "swarmnet/wifi/phy/wifi-ppdu.h"
 #include "swarmnet/wifi/propagation/propagation-delay.h"

@@ -32,7 +32,7 @@
 #include "swarmnet/core/packet.h"
 #include "swarmnet/core/random.h"
 #include "swarmnet/core/traced-callback.h"
-#include "swarmnet/wifi/phy/interference-tracker.h"
+#include "swarmnet/wifi/detail/interference-tracker.h"
 #include "swarmnet/wifi/phy/wifi-ppdu.h"
 
 namespace swarmnet {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "swarmnet/core/time.h"
-#include "swarmnet/wifi/phy/error-rate-cache.h"
+#include "swarmnet/wifi/detail/error-rate-cache.h"
 #include "swarmnet/wifi/phy/wifi-mode.h"
 
 namespace swarmnet {
