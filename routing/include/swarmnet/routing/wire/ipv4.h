@@ -40,8 +40,13 @@ constexpr uint8_t kDsr = 48;  // RFC 4728 §6.1 ("MANET protocols" 138 is not DS
 // masks of the fields that share an octet or a word. The only place these
 // numbers are written; the view reads and writes through them.
 namespace ipv4_field {
-constexpr size_t kVersionIhl = 0;  // Version (high nibble), IHL (low nibble, 32-bit words)
-constexpr size_t kDscpEcn = 1;     // DSCP (high 6 bits), ECN (low 2 bits)
+constexpr size_t kVersionIhl = 0;  // Version (high nibble), IHL (low nibble)
+constexpr unsigned kVersionShift = 4;
+constexpr uint8_t kIhlMask = 0x0F;
+constexpr size_t kIhlUnit = 4;  // IHL counts 32-bit words
+constexpr size_t kDscpEcn = 1;  // DSCP (high 6 bits), ECN (low 2 bits)
+constexpr unsigned kDscpShift = 2;
+constexpr uint8_t kEcnMask = 0x03;
 constexpr size_t kTotalLength = 2;
 constexpr size_t kIdentification = 4;
 constexpr size_t kFlagsFragment = 6;  // 16 bits: Flags (3), Fragment Offset (13)
@@ -89,10 +94,13 @@ class BasicIpv4View {
     return BasicIpv4View(bytes.first(total_len));
   }
 
-  uint8_t Version() const { return bytes_[ipv4_field::kVersionIhl] >> 4; }
-  size_t HeaderLen() const { return size_t{bytes_[ipv4_field::kVersionIhl] & 0x0Fu} * 4; }
-  uint8_t Dscp() const { return bytes_[ipv4_field::kDscpEcn] >> 2; }
-  uint8_t Ecn() const { return bytes_[ipv4_field::kDscpEcn] & 0x03; }
+  uint8_t Version() const { return bytes_[ipv4_field::kVersionIhl] >> ipv4_field::kVersionShift; }
+  size_t HeaderLen() const {
+    return size_t{static_cast<uint8_t>(bytes_[ipv4_field::kVersionIhl] & ipv4_field::kIhlMask)} *
+           ipv4_field::kIhlUnit;
+  }
+  uint8_t Dscp() const { return bytes_[ipv4_field::kDscpEcn] >> ipv4_field::kDscpShift; }
+  uint8_t Ecn() const { return bytes_[ipv4_field::kDscpEcn] & ipv4_field::kEcnMask; }
   uint16_t TotalLen() const { return Load16(ipv4_field::kTotalLength); }
   uint16_t Identification() const { return Load16(ipv4_field::kIdentification); }
   bool DontFragment() const {
@@ -124,21 +132,23 @@ class BasicIpv4View {
   // masked to it. A writer does not update the checksum: FillChecksum does.
   void SetVersion(uint8_t v) requires(!std::is_const_v<B>) {
     B& o = bytes_[ipv4_field::kVersionIhl];
-    o = static_cast<uint8_t>((v << 4) | (o & 0x0F));
+    o = static_cast<uint8_t>((v << ipv4_field::kVersionShift) | (o & ipv4_field::kIhlMask));
   }
   // `len` in octets, a multiple of 4 up to 60.
   void SetHeaderLen(size_t len) requires(!std::is_const_v<B>) {
-    assert(len % 4 == 0 && len <= 60);
+    assert(len % ipv4_field::kIhlUnit == 0 && len / ipv4_field::kIhlUnit <= ipv4_field::kIhlMask);
     B& o = bytes_[ipv4_field::kVersionIhl];
-    o = static_cast<uint8_t>((o & 0xF0) | ((len / 4) & 0x0F));
+    o = static_cast<uint8_t>((o & ~ipv4_field::kIhlMask) |
+                             ((len / ipv4_field::kIhlUnit) & ipv4_field::kIhlMask));
   }
   void SetDscp(uint8_t dscp) requires(!std::is_const_v<B>) {
     B& o = bytes_[ipv4_field::kDscpEcn];
-    o = static_cast<uint8_t>(((dscp & 0x3F) << 2) | (o & 0x03));
+    o = static_cast<uint8_t>(((dscp << ipv4_field::kDscpShift) & ~ipv4_field::kEcnMask) |
+                             (o & ipv4_field::kEcnMask));
   }
   void SetEcn(uint8_t ecn) requires(!std::is_const_v<B>) {
     B& o = bytes_[ipv4_field::kDscpEcn];
-    o = static_cast<uint8_t>((o & 0xFC) | (ecn & 0x03));
+    o = static_cast<uint8_t>((o & ~ipv4_field::kEcnMask) | (ecn & ipv4_field::kEcnMask));
   }
   void SetTotalLen(uint16_t v) requires(!std::is_const_v<B>) {
     Store16(ipv4_field::kTotalLength, v);
