@@ -36,7 +36,8 @@ target_link_libraries(swarmnet-swarm-tests PRIVATE swarmnet::experiment)
 # Tests may look at a module's internals (schema, MPI protocol).
 target_include_directories(swarmnet-experiment-tests PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
 target_compile_definitions(swarmnet-experiment-tests PRIVATE
-  SWARMNET_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/examples/scenarios")
+  SWARMNET_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/examples/scenarios"
+  SWARMNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # White-box tests of a module's internals (headers under <module>/src, not
 # installed) include them as "<folder>/<file>.h".
 if(TARGET swarmnet-routing-tests)
