@@ -202,7 +202,7 @@ TEST(PropagationChain, LawNamesRoundTrip) {
   }
   EXPECT_EQ(ParseEnum<PathLossLaw>("two-ray"), PathLossLaw::kTwoRayGround);
   EXPECT_EQ(ParseEnum<PathLossLaw>("tworay"), std::nullopt);
-  EXPECT_EQ(EnumChoiceList<PathLossLaw>(), "log-distance, friis or two-ray");
+  EXPECT_EQ(EnumChoiceList<PathLossLaw>(), "friis, log-distance or two-ray");
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ TEST(WifiEnumNames, NamesAreTheOnesInUse) {
   EXPECT_EQ(EnumChoiceList<Preamble>(), "long or short");
   EXPECT_EQ(EnumChoiceList<KnifeEdgeMethod>(), "exact or approx");
   EXPECT_EQ(EnumChoiceList<MultiEdgeMethod>(), "deygout, epstein-peterson or single");
-  EXPECT_EQ(EnumChoiceList<PathLossLaw>(), "log-distance, friis or two-ray");
+  EXPECT_EQ(EnumChoiceList<PathLossLaw>(), "friis, log-distance or two-ray");
   EXPECT_EQ(EnumChoiceList<RateControl>(), "constant, arf or aarf");
   EXPECT_EQ(EnumChoiceList<PcapFormat>(), "radiotap or 80211");
   EXPECT_EQ(EnumToString(WifiPhyState::kCcaBusy), "CCA_BUSY");

@@ -24,11 +24,12 @@ namespace swarmnet {
 // The distance law, the chain's first term.
 enum class PathLossLaw { kLogDistance, kFriis, kTwoRayGround };
 
+// In the order `swarmnet link --loss` has always listed them.
 template <>
 struct EnumNames<PathLossLaw> {
   static constexpr std::array<EnumName<PathLossLaw>, 3> kTable{{
-      {PathLossLaw::kLogDistance, "log-distance"},
       {PathLossLaw::kFriis, "friis"},
+      {PathLossLaw::kLogDistance, "log-distance"},
       {PathLossLaw::kTwoRayGround, "two-ray"},
   }};
 };
