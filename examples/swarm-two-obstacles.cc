@@ -60,11 +60,11 @@ int main(int argc, char** argv) {
   NodeContainer vehicles = NodeContainer::Create(sim, 3);
   ListPositionAllocator starts({{2, 3}, {4, 2}, {3, 6}});
   MobilityHelper::InstallControlled(vehicles, starts,
-                                    ControlledMobilityOptions{{}, 1.0, world.area()});
+                                    ControlledMobilityOptions{{}, 1.0, world.Area()});
 
   // Radio and network: log-distance + Fresnel obstruction, 802.11b, IPv4, DSR.
   WifiChannelHelper channel;
-  channel.obstacles = &world.obstacles();
+  channel.obstacles = &world.Obstacles();
   WifiHelper wifi;
   wifi.rate_mbps = 2;
   wifi.Install(channel.Create(sim), vehicles);
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   cc.time_limit = Seconds(duration);
   WifiLinkBudget control_link(*FindMode(WifiStandard::k80211b, 1));
   std::unique_ptr<KnowledgeExchange> exchange;
-  if (exchange_name == "inband") {
+  if (ParseEnum<ExchangeMode>(exchange_name) == ExchangeMode::kInband) {
     exchange = std::make_unique<InbandExchange>(InbandExchangeConfig{});
   } else {
     exchange = std::make_unique<IdealExchange>(IdealExchangeConfig{.link_budget = &control_link});

@@ -18,7 +18,7 @@ else()
   message(STATUS "swarmnet: MPI not found: swarmnet sweep --mpi disabled")
 endif()
 
-swarmnet_module(experiment DEPS swarmnet::swarm SQLite::SQLite3
+swarmnet_module(experiment DEPS swarmnet::swarm swarmnet::wifi SQLite::SQLite3
   PRIVATE_DEPS tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 # Internal headers (schema, MPI protocol, TOML helpers) live beside the sources.
 target_include_directories(swarmnet_experiment PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -286,7 +286,7 @@ void PrintTable(const LinkReport& b) {
     for (const EdgeReport& e : b.edges) {
       const Obstacle& o = b.query.obstacles[static_cast<size_t>(e.obstacle_id)];
       char where[64];
-      std::snprintf(where, sizeof where, "%s, %g", FormatPoint(o.center()).c_str(), o.radius());
+      std::snprintf(where, sizeof where, "%s, %g", FormatPoint(o.Center()).c_str(), o.Radius());
       std::printf("  %3d  %-18s %7.2f %8.3f %8.3f %7.3f %7.2f %9.2f\n", e.obstacle_id, where, e.d1,
                   e.h, e.r1, e.v, e.loss_db, e.inside_m);
     }
@@ -327,8 +327,8 @@ nlohmann::ordered_json ToJson(const LinkReport& b) {
   for (const EdgeReport& e : b.edges) {
     const Obstacle& o = b.query.obstacles[static_cast<size_t>(e.obstacle_id)];
     obstacles.push_back({{"id", e.obstacle_id},
-                         {"center", {o.center().x, o.center().y}},
-                         {"radius", o.radius()},
+                         {"center", {o.Center().x, o.Center().y}},
+                         {"radius", o.Radius()},
                          {"d1", e.d1},
                          {"d2", e.d2},
                          {"h", e.h},

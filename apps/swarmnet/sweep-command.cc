@@ -67,7 +67,7 @@ class SweepCommand final : public Command {
       try {
         scenario::ScenarioForSpec(s);
       } catch (const scenario::ScenarioError& e) {
-        throw UsageError(file_ + ": run " + s.key() + ": " + e.what());
+        throw UsageError(file_ + ": run " + s.Key() + ": " + e.what());
       }
     }
     sweep::SweepOptions options{.sweep = spec.name,

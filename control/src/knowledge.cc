@@ -44,13 +44,13 @@ int KnowledgeBase::Merge(std::span<const KnowledgeItem> items) {
 KnowledgeItem ObstacleItem(const Obstacle& obstacle, int id, Time when) {
   KnowledgeItem item = KnowledgeItem::Obstacle(static_cast<uint32_t>(id), {}, 0, when);
   if (obstacle.IsCircle()) {
-    item.position = obstacle.center();
-    item.radius = obstacle.radius();
+    item.position = obstacle.Center();
+    item.radius = obstacle.Radius();
   } else {
     // Bounding circle about the box centre: a conservative summary; the
     // controller resolves the exact polygon by id.
     item.position = obstacle.Bounds().Center();
-    for (Vec2 v : obstacle.vertices()) {
+    for (Vec2 v : obstacle.Vertices()) {
       item.radius = std::max(item.radius, Distance(v, item.position));
     }
   }
@@ -96,13 +96,13 @@ const KnowledgeItem* KnowledgeBase::Find(KnowledgeKind kind, uint32_t subject) c
   return it == items_.end() ? nullptr : &it->second;
 }
 
-std::optional<Target> KnowledgeBase::target() const {
+std::optional<Target> KnowledgeBase::GetTarget() const {
   const KnowledgeItem* t = Find(KnowledgeKind::kTarget, 0);
   if (!t) return std::nullopt;
   return Target{t->position, t->radius};
 }
 
-uint32_t KnowledgeBase::target_version() const {
+uint32_t KnowledgeBase::TargetVersion() const {
   const KnowledgeItem* t = Find(KnowledgeKind::kTarget, 0);
   return t ? t->version : 0;
 }
@@ -116,7 +116,7 @@ std::vector<KnowledgeItem> KnowledgeBase::Items() const {
 
 void KnowledgeBase::FillFieldInput(const ObstacleSet& obstacles, FieldInputStorage* out) const {
   out->Clear();
-  out->target = target();
+  out->target = GetTarget();
   for (const auto& [key, i] : items_) {
     switch (i.kind) {
       case KnowledgeKind::kVehicle:

@@ -115,7 +115,7 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   channel.log_distance_exponent = sc.log_distance_exponent;
   channel.log_distance_reference_loss_db = sc.reference_loss_db;
   channel.shadowing_sigma_db = sc.shadowing_sigma_db;
-  channel.obstacles = sc.obstruction ? &world.obstacles() : nullptr;
+  channel.obstacles = sc.obstruction ? &world.Obstacles() : nullptr;
   WifiHelper wifi;
   wifi.standard = sc.standard;
   wifi.rate_mbps = sc.data_rate_mbps;

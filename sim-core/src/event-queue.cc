@@ -65,7 +65,10 @@ void EventQueue::HeapPop() {
 void EventQueue::SiftDown(size_t i) {
   // Child selection is written without data-dependent branches: with random
   // event times a branchy min-of-four mispredicts about half the time, and
-  // that, not memory, dominated the hold-model profile.
+  // that, not memory, dominated the hold-model profile. It repeats HeapPop's
+  // on purpose: one shared helper (tried, as a bool-returning inline
+  // function) cost 1.2 % more instructions on the hold model (callgrind,
+  // 572.4 M -> 579.0 M for 10^6 events at N = 10^4).
   const size_t n = heap_.size();
   const Entry e = heap_[i];
   Entry* h = heap_.data();

@@ -65,15 +65,15 @@ void SwarmController::ScheduleTargetChange(Time at, Target target, std::vector<u
   sim_.ScheduleAt(at, [this, target, notify = std::move(notify)] {
     world_.SetTarget(target);
     pending_updates_.push_back(
-        {target, world_.target_version(), sim_.Now(), notify, exchange_->TargetUpdateRepeats()});
+        {target, world_.TargetVersion(), sim_.Now(), notify, exchange_->TargetUpdateRepeats()});
     ServerTick();
   });
 }
 
 void SwarmController::Start() {
   for (auto& a : agents_) {
-    if (world_.target_version() > 0) {
-      a->kb.SetTarget(world_.target(), world_.target_version(), sim_.Now());
+    if (world_.TargetVersion() > 0) {
+      a->kb.SetTarget(world_.GetTarget(), world_.TargetVersion(), sim_.Now());
     }
   }
   sim_.ScheduleNow([this] { OnSlot(); });
@@ -137,7 +137,7 @@ void SwarmController::OnSlot() {
       if (keep) a->kb.Update(*keep);
     }
     a->kb.SetOwnPosition(a->mobility->Position(now), now);
-    a->kb.ObserveSensed(world_.Sense(a->id, now), world_.obstacles());
+    a->kb.ObserveSensed(world_.Sense(a->id, now), world_.Obstacles());
   }
   const Time wait = config_.algorithm == 2 ? exchange_->ShareKnowledge() : Time();
   if (wait > Time()) {
@@ -154,15 +154,15 @@ RandomStream& SwarmController::Rng(uint32_t v) { return agents_.at(v)->rng; }
 
 void SwarmController::Learn(uint32_t v, std::span<const KnowledgeItem> items) {
   Agent& a = *agents_.at(v);
-  const uint32_t before = a.kb.target_version();
+  const uint32_t before = a.kb.TargetVersion();
   for (const KnowledgeItem& it : items) {
     if (a.kb.Update(it)) {
       ++counters_.items_learned;
       knowledge_learned(a.id, it);
     }
   }
-  if (a.kb.target_version() > before) {
-    target_updated(a.id, a.kb.target_version());
+  if (a.kb.TargetVersion() > before) {
+    target_updated(a.id, a.kb.TargetVersion());
     a.stepper.Reset();
   }
 }
@@ -174,14 +174,14 @@ void SwarmController::Decide() {
     if (!a->alive) continue;
     a->kb.Expire(now);
     storage.Clear();
-    a->kb.FillFieldInput(world_.obstacles(), &storage);
+    a->kb.FillFieldInput(world_.Obstacles(), &storage);
     // The goal term pulls to the target's centre; the disc only decides
     // arrival. (rho to the disc itself would be zero inside it, and a
     // gradient step only approaches the boundary geometrically: a vehicle
     // would never be inside.)
     if (storage.target) storage.target = Target::Point(storage.target->center);
     const Vec2 p = a->mobility->Position(now);
-    const StepOutcome o = a->stepper.Step(p, field_, storage.View(), world_.area(), a->rng);
+    const StepOutcome o = a->stepper.Step(p, field_, storage.View(), world_.Area(), a->rng);
     counters_.steps_shortened += o.shortened ? 1 : 0;
     counters_.escape_slots += o.escaping ? 1 : 0;
     const double speed =
@@ -193,8 +193,8 @@ void SwarmController::Decide() {
 
 void SwarmController::LearnTarget(uint32_t v, uint32_t version, Time issued) {
   Agent& a = *agents_.at(v);
-  if (a.kb.target_version() >= version) return;
-  a.kb.SetTarget(world_.target(), version, issued);
+  if (a.kb.TargetVersion() >= version) return;
+  a.kb.SetTarget(world_.GetTarget(), version, issued);
   target_updated(a.id, version);
   a.stepper.Reset();
 }
@@ -206,7 +206,7 @@ void SwarmController::ServerTick() {
     --u.repeats_left;
     for (uint32_t v : u.notify) {
       Agent& a = *agents_[v];
-      if (!a.alive || a.kb.target_version() >= u.version) continue;
+      if (!a.alive || a.kb.TargetVersion() >= u.version) continue;
       exchange_->SendTargetUpdate(v, u.target, u.version, u.issued);
     }
   }

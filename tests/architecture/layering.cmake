@@ -6,14 +6,15 @@
 # reaches up or sideways.
 #
 #   core        <- wifi, routing, mobility, control (each on core alone)
-#   wifi, routing, mobility, control <- swarm <- experiment <- apps
+#   routing, mobility, control <- swarm (no radio: LinkBudget) <- experiment
+#   (with wifi) <- apps
 cmake_minimum_required(VERSION 3.20)
 set(allowed_core core)
 set(allowed_wifi core wifi)
 set(allowed_routing core routing)
 set(allowed_mobility core mobility)
 set(allowed_control core control)
-set(allowed_swarm core wifi routing mobility control swarm)
+set(allowed_swarm core routing mobility control swarm)
 set(allowed_experiment core wifi routing mobility control swarm experiment)
 # folder -> module name (the name in "swarmnet/<name>/...")
 set(folders sim-core wifi routing mobility control swarm experiment)

@@ -69,8 +69,8 @@ TEST(GradientStepper, LoneVehicleReachesPointTargetInAnalyticStepCount) {
   const FieldInput in{target, {}, {}, {}};
   const double d = Distance(start, target.center);
   const double tol = 0.01;
-  const double rs = s / (2 * cfg.gain * field.weights().goal);
-  const double q = 1 - 2 * cfg.gain * field.weights().goal;
+  const double rs = s / (2 * cfg.gain * field.Weights().goal);
+  const double q = 1 - 2 * cfg.gain * field.Weights().goal;
   const int upper = static_cast<int>(std::ceil((d - rs) / s) + 1 +
                                      std::ceil(std::log(rs / tol) / std::log(1 / q)));
   const int lower = static_cast<int>(std::ceil((d - tol) / s));
@@ -180,7 +180,7 @@ TEST(GradientStepper, OffAxisApproachSlidesAroundWithoutEscape) {
 
 TEST(GradientStepper, TwoVehiclesWithOnlyNeighbourTermsSettleAtD0) {
   const PotentialField field({.goal = 0, .neighbour = 1, .obstacle = 0, .threat = 0});
-  const double d0 = field.terms().neighbour.d0;
+  const double d0 = field.TermParameters().neighbour.d0;
   for (double start_gap : {0.3, 1.0, 2.5}) {
     Vec2 a{20, 20}, b{20 + start_gap, 20.1};
     GradientStepper sa, sb;

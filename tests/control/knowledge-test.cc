@@ -27,17 +27,17 @@ TEST(KnowledgeBase, NewerObservationWinsTiesKeepStored) {
 
 TEST(KnowledgeBase, TargetHigherVersionWinsWhateverTheTimestamp) {
   KnowledgeBase kb(0);
-  EXPECT_EQ(kb.target_version(), 0u);
-  EXPECT_FALSE(kb.target());
+  EXPECT_EQ(kb.TargetVersion(), 0u);
+  EXPECT_FALSE(kb.GetTarget());
   kb.SetTarget(Target::Point({20, 30}), 1, Seconds(0));
   // A later-stamped copy of the old target must not undo the update.
   EXPECT_TRUE(kb.SetTarget(Target::Point({30, 30}), 2, Seconds(20)));
   EXPECT_FALSE(kb.Update(KnowledgeItem::Target({20, 30}, 0, 1, Seconds(25))));
-  EXPECT_EQ(kb.target()->center, (Vec2{30, 30}));
-  EXPECT_EQ(kb.target_version(), 2u);
+  EXPECT_EQ(kb.GetTarget()->center, (Vec2{30, 30}));
+  EXPECT_EQ(kb.TargetVersion(), 2u);
   // A newer version issued "earlier" (clock skew) still wins.
   EXPECT_TRUE(kb.Update(KnowledgeItem::Target({31, 31}, 0.5, 3, Seconds(5))));
-  EXPECT_EQ(kb.target(), (Target{{31, 31}, 0.5}));
+  EXPECT_EQ(kb.GetTarget(), (Target{{31, 31}, 0.5}));
 }
 
 TEST(KnowledgeBase, ItemsAboutSelfFromOthersAreIgnored) {
@@ -74,7 +74,7 @@ TEST(KnowledgeBase, ExpiryBoundaryPerItem) {
   EXPECT_EQ(kb.Expire(Seconds(1000)), 1);
   // Static obstacles, the target and the own item survive any age.
   EXPECT_TRUE(kb.Find(KnowledgeKind::kObstacle, 0));
-  EXPECT_TRUE(kb.target());
+  EXPECT_TRUE(kb.GetTarget());
   EXPECT_TRUE(kb.OwnPosition());
   EXPECT_EQ(kb.size(), 3);
 }
@@ -135,8 +135,8 @@ TEST(KnowledgeBase, ObserveSensedAndFillFieldInput) {
   w.SetTarget(Target::Point({30, 30}));
   KnowledgeBase kb(me);
   kb.SetOwnPosition(w.VehiclePosition(me, Seconds(1)), Seconds(1));
-  kb.SetTarget(w.target(), w.target_version(), Seconds(0));
-  kb.ObserveSensed(w.Sense(me, Seconds(1)), w.obstacles());
+  kb.SetTarget(w.GetTarget(), w.TargetVersion(), Seconds(0));
+  kb.ObserveSensed(w.Sense(me, Seconds(1)), w.Obstacles());
   EXPECT_EQ(kb.size(), 6);
   const KnowledgeItem* poly = kb.Find(KnowledgeKind::kObstacle, 1);
   ASSERT_TRUE(poly);
@@ -144,15 +144,15 @@ TEST(KnowledgeBase, ObserveSensedAndFillFieldInput) {
   EXPECT_DOUBLE_EQ(poly->radius, std::sqrt(0.5));
   EXPECT_EQ(kb.Find(KnowledgeKind::kObstacle, 0)->radius, 1);
   FieldInputStorage f;
-  kb.FillFieldInput(w.obstacles(), &f);
+  kb.FillFieldInput(w.Obstacles(), &f);
   EXPECT_EQ(f.target, Target::Point({30, 30}));
   EXPECT_EQ(f.neighbours, (std::vector<Vec2>{Vec2{21, 20}}));
   ASSERT_EQ(f.obstacles.size(), 2u);
-  EXPECT_EQ(f.obstacles[0], &w.obstacles()[0]);
+  EXPECT_EQ(f.obstacles[0], &w.Obstacles()[0]);
   EXPECT_EQ(f.threats, (std::vector<Vec2>{Vec2{18, 21}}));
   // An obstacle id the world does not have is skipped.
   kb.Update(KnowledgeItem::Obstacle(99, {1, 1}, 1, Seconds(1)));
-  kb.FillFieldInput(w.obstacles(), &f);
+  kb.FillFieldInput(w.Obstacles(), &f);
   EXPECT_EQ(f.obstacles.size(), 2u);
 }
 

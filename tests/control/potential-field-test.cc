@@ -68,7 +68,7 @@ void ExpectGradientsMatch(const PotentialWeights& w, int* checked) {
       p = anchors[static_cast<size_t>(rng.Integer(0, 8))] +
           Vec2{rng.Uniform(-4.5, 4.5), rng.Uniform(-4.5, 4.5)};
     }
-    if (!Smooth(scene, field.terms(), p)) continue;
+    if (!Smooth(scene, field.TermParameters(), p)) continue;
     const Vec2 analytic = field.Gradient(p, in);
     const Vec2 numeric = NumericGradient(field, p, in);
     const double scale = std::max(Norm(analytic), 1e-6);

@@ -15,10 +15,10 @@ PositionFunction At(Vec2 p) {
 
 TEST(World, PaperDefaults) {
   const World w;
-  EXPECT_EQ(w.area(), (Rect{{0, 0}, {40, 40}}));
-  EXPECT_EQ(w.config().detection_range, 3);
-  EXPECT_DOUBLE_EQ(w.config().kill_radius, std::sqrt(2.0) / 2);
-  EXPECT_EQ(w.target_version(), 0u);
+  EXPECT_EQ(w.Area(), (Rect{{0, 0}, {40, 40}}));
+  EXPECT_EQ(w.Config().detection_range, 3);
+  EXPECT_DOUBLE_EQ(w.Config().kill_radius, std::sqrt(2.0) / 2);
+  EXPECT_EQ(w.TargetVersion(), 0u);
   EXPECT_FALSE(w.InsideTarget({30, 30}));
 }
 
@@ -44,11 +44,11 @@ TEST(World, RejectsInvalidConfigurations) {
   EXPECT_THROW(w.AddVehicle(At({12, 10})), std::invalid_argument);  // on the boundary
   EXPECT_THROW(w.AddVehicle(At({41, 10})), std::invalid_argument);
   EXPECT_THROW(w.AddVehicle(nullptr), std::invalid_argument);
-  EXPECT_EQ(w.vehicle_count(), 0);
+  EXPECT_EQ(w.VehicleCount(), 0);
   EXPECT_THROW(w.SetTarget(Target::Point({50, 30})), std::invalid_argument);
   EXPECT_THROW(w.SetTarget(Target::Disc({30, 30}, -1)), std::invalid_argument);
   EXPECT_THROW(w.SetTarget(Target::Point({10, 10})), std::invalid_argument);
-  EXPECT_EQ(w.target_version(), 0u);
+  EXPECT_EQ(w.TargetVersion(), 0u);
   w.AddVehicle(At({5, 5}));
   EXPECT_THROW(w.AddObstacle(Obstacle::Circle({5, 6}, 2)), std::invalid_argument);
   EXPECT_THROW(w.AddThreat(nullptr), std::invalid_argument);
@@ -80,7 +80,7 @@ TEST(World, SenseReturnsWhatIsWithinRd) {
 TEST(World, KillCheckDestroysVehiclesCloserThanRe) {
   // R_e = 0.75 is exact in binary, so "exactly R_e away" is exact too.
   World w({.area = {{0, 0}, {40, 40}}, .detection_range = 3, .kill_radius = 0.75});
-  const double re = w.config().kill_radius;
+  const double re = w.Config().kill_radius;
   const uint32_t a = w.AddVehicle(At({10, 10}));
   const uint32_t b = w.AddVehicle(At({30, 10}));
   w.AddThreat([&](Time t) { return Vec2{10 + re + 1e-9 - t.Seconds() * 2e-9, 10}; });
@@ -101,9 +101,9 @@ TEST(World, TargetVersionsAndMission) {
   Vec2 pos{10, 10};
   w.AddVehicle([&](Time) { return pos; });
   w.SetTarget(Target::Point({20, 30}));
-  EXPECT_EQ(w.target_version(), 1u);
+  EXPECT_EQ(w.TargetVersion(), 1u);
   w.SetTarget(Target::Disc({30, 30}, 1));
-  EXPECT_EQ(w.target_version(), 2u);
+  EXPECT_EQ(w.TargetVersion(), 2u);
   EXPECT_TRUE(w.InsideTarget({30.5, 30.5}));
   EXPECT_FALSE(w.InsideTarget({31, 31}));
   EXPECT_TRUE(w.MissionRunning(Seconds(0)));

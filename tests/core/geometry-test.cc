@@ -100,12 +100,12 @@ Obstacle MakeL() { return Obstacle::Polygon({{0, 0}, {0, 4}, {1, 4}, {1, 1}, {4,
 TEST(PolygonTest, StoredCounterClockwise) {
   const Obstacle l = MakeL();
   double area2 = 0;
-  const auto v = l.vertices();
+  const auto v = l.Vertices();
   for (size_t i = 0; i < v.size(); ++i) area2 += Cross(v[i], v[(i + 1) % v.size()]);
   EXPECT_DOUBLE_EQ(area2, 2 * 7);  // area 7, positive: CCW
   EXPECT_EQ(l.Bounds(), (Rect{{0, 0}, {4, 4}}));
   // A closing vertex is accepted and dropped.
-  EXPECT_EQ(Obstacle::Polygon({{0, 0}, {1, 0}, {0, 1}, {0, 0}}).vertices().size(), 3u);
+  EXPECT_EQ(Obstacle::Polygon({{0, 0}, {1, 0}, {0, 1}, {0, 0}}).Vertices().size(), 3u);
 }
 
 TEST(PolygonTest, PointQueries) {
@@ -207,7 +207,7 @@ TEST(ObstacleSetTest, IdsAreInsertionIndices) {
   EXPECT_EQ(set.Add(Obstacle::Circle({6, 6}, 3)), 0);
   EXPECT_EQ(set.Add(Obstacle::Circle({10, 15}, 3)), 1);
   EXPECT_EQ(set.size(), 2);
-  EXPECT_EQ(set[1].center(), (Vec2{10, 15}));
+  EXPECT_EQ(set[1].Center(), (Vec2{10, 15}));
   EXPECT_FALSE(ObstacleSet().FindNearest({0, 0}).has_value());
 }
 

@@ -27,7 +27,7 @@ class TempFile {
     path_ = name;
   }
   ~TempFile() { std::remove(path_.c_str()); }
-  const std::string& path() const { return path_; }
+  const std::string& Path() const { return path_; }
   Bytes Read() const {
     std::ifstream in(path_, std::ios::binary);
     return Bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -41,7 +41,7 @@ TEST(PcapWriterTest, FileAndRecordHeadersByteExact) {
   TempFile tmp;
   std::string error;
   {
-    auto w = PcapWriter::Open(tmp.path(), kLinkTypeIeee80211, &error);
+    auto w = PcapWriter::Open(tmp.Path(), kLinkTypeIeee80211, &error);
     ASSERT_NE(w, nullptr) << error;
     const Bytes pkt = {0xd4, 0x00, 0x01};
     w->Write(Seconds(1) + NanoSeconds(500000007), pkt);
@@ -76,7 +76,7 @@ TEST(PcapWriterTest, FileAndRecordHeadersByteExact) {
 TEST(PcapWriterTest, CutsPacketsToSnapLen) {
   TempFile tmp;
   {
-    auto w = PcapWriter::Open(tmp.path(), kLinkTypeIeee80211Radiotap, nullptr);
+    auto w = PcapWriter::Open(tmp.Path(), kLinkTypeIeee80211Radiotap, nullptr);
     ASSERT_NE(w, nullptr);
     Bytes big(70000);
     for (size_t i = 0; i < big.size(); ++i) big[i] = static_cast<uint8_t>(i);
@@ -102,7 +102,7 @@ TEST(PcapWriterTest, ReportsUnopenablePath) {
 
 TEST(PcapWriterTest, RejectsTimesPcapCannotHold) {
   TempFile tmp;
-  auto w = PcapWriter::Open(tmp.path(), kLinkTypeIeee80211, nullptr);
+  auto w = PcapWriter::Open(tmp.Path(), kLinkTypeIeee80211, nullptr);
   ASSERT_NE(w, nullptr);
   EXPECT_THROW(w->Write(NanoSeconds(-1), {}), std::out_of_range);
   EXPECT_THROW(w->Write(Seconds(int64_t{1} << 32), {}), std::out_of_range);

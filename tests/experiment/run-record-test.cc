@@ -15,34 +15,34 @@ TEST(RunSpecKey, IsStableAndIndependentOfParamOrder) {
   const RunSpec a = Spec();
   RunSpec b = a;
   std::swap(b.params[0], b.params[1]);
-  EXPECT_EQ(a.key(), b.key());
-  EXPECT_EQ(a.key(), "paper-flows|algorithm=dsr,speed=2|seed=7|run=3");
+  EXPECT_EQ(a.Key(), b.Key());
+  EXPECT_EQ(a.Key(), "paper-flows|algorithm=dsr,speed=2|seed=7|run=3");
 }
 
 TEST(RunSpecKey, DiffersInEveryField) {
-  const std::string base = Spec().key();
+  const std::string base = Spec().Key();
   RunSpec s = Spec();
   s.scenario = "other";
-  EXPECT_NE(s.key(), base);
+  EXPECT_NE(s.Key(), base);
   s = Spec();
   s.seed = 8;
-  EXPECT_NE(s.key(), base);
+  EXPECT_NE(s.Key(), base);
   s = Spec();
   s.run = 4;
-  EXPECT_NE(s.key(), base);
+  EXPECT_NE(s.Key(), base);
   s = Spec();
   s.params[0].second = "3";
-  EXPECT_NE(s.key(), base);
+  EXPECT_NE(s.Key(), base);
 }
 
 TEST(RunSpecKey, SeparatorsInValuesCannotForgeAnotherKey) {
   // Without escaping both would read "s|a=1,b=2|seed=1|run=1".
   const RunSpec one{"s", 1, 1, {{"a", "1,b=2"}}};
   const RunSpec two{"s", 1, 1, {{"a", "1"}, {"b", "2"}}};
-  EXPECT_NE(one.key(), two.key());
+  EXPECT_NE(one.Key(), two.Key());
   const RunSpec pipe{"s|a=1", 1, 1, {}};
   const RunSpec plain{"s", 1, 1, {{"a", "1"}}};
-  EXPECT_NE(pipe.key(), plain.key());
+  EXPECT_NE(pipe.Key(), plain.Key());
 }
 
 RunRecord FullRecord() {

@@ -79,7 +79,7 @@ TEST(SweepMpi, EverySpecRecordedOnceByRankZero) {
     EXPECT_EQ(db.FailedKeys("m").size(), 1u);
     std::set<std::string> ranks;
     for (const RunSpec& spec : specs) {
-      const auto id = db.FindRun("m", spec.key());
+      const auto id = db.FindRun("m", spec.Key());
       ASSERT_TRUE(id.has_value());
       const RunRecord r = db.ReadRun(*id);
       if (r.status != "ok") {
@@ -105,7 +105,7 @@ TEST(SweepMpi, ResumeSkipsCompletedRuns) {
   const auto specs = Specs();
   if (Rank() == 0) {
     results::ResultsDb db(path, "v");
-    for (size_t i = 0; i < 6; ++i) db.WriteRun(FakeRun(specs[i]), "m", specs[i].key());
+    for (size_t i = 0; i < 6; ++i) db.WriteRun(FakeRun(specs[i]), "m", specs[i].Key());
   }
   MPI_Barrier(MPI_COMM_WORLD);
   MpiSweepOptions options{.db_path = path, .sweep = {.sweep = "m"}};

@@ -70,8 +70,8 @@ TEST(SweepRunner, RecordsEverySpecOnceWithItsValues) {
   EXPECT_EQ(Count(db, "SELECT count(*) FROM runs"), 18);
   EXPECT_EQ(Count(db, "SELECT count(DISTINCT run_key) FROM runs"), 18);
   for (const RunSpec& spec : specs) {
-    const auto id = db.FindRun("s", spec.key());
-    ASSERT_TRUE(id.has_value()) << spec.key();
+    const auto id = db.FindRun("s", spec.Key());
+    ASSERT_TRUE(id.has_value()) << spec.Key();
     const RunRecord got = db.ReadRun(*id);
     const RunRecord want = FakeRun(spec);
     EXPECT_EQ(got.status, "ok");
@@ -171,12 +171,12 @@ TEST(SweepRunner, ResumeRunsOnlyWhatIsMissing) {
   for (size_t i = 0; i < specs.size(); i += 2) {
     RunRecord r = FakeRun(specs[i]);
     r.algorithm = "pre";
-    pre[specs[i].key()] = db.WriteRun(r, "s", specs[i].key());
+    pre[specs[i].Key()] = db.WriteRun(r, "s", specs[i].Key());
   }
   RunRecord failed = results::FailedRecord(specs[1], "old failure");
-  const int64_t failed_id = db.WriteRun(failed, "s", specs[1].key());
+  const int64_t failed_id = db.WriteRun(failed, "s", specs[1].Key());
   // Another sweep's runs with the same keys do not count as done.
-  db.WriteRun(FakeRun(specs[3]), "other", specs[3].key());
+  db.WriteRun(FakeRun(specs[3]), "other", specs[3].Key());
 
   SweepRunner runner(db, {.sweep = "s", .jobs = 2});
   EXPECT_EQ(runner.Pending(specs).size(), 18u - 9u - 1u);
@@ -187,7 +187,7 @@ TEST(SweepRunner, ResumeRunsOnlyWhatIsMissing) {
   EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE sweep = 's' AND algorithm = 'fresh'"), 8);
   for (const auto& [key, id] : pre) EXPECT_EQ(db.FindRun("s", key), id);
   // The failed run was not retried ...
-  EXPECT_EQ(db.FindRun("s", specs[1].key()), failed_id);
+  EXPECT_EQ(db.FindRun("s", specs[1].Key()), failed_id);
   // ... until asked to.
   SweepRunner retry(db, {.sweep = "s", .jobs = 2, .retry_failed = true});
   const SweepSummary r2 = retry.Run(specs, FakeRun);

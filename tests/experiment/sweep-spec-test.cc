@@ -49,7 +49,7 @@ algorithm = ["dsr", "aodv", "olsr"]
         ASSERT_EQ(s.params.size(), 2u);
         EXPECT_EQ(s.params[0], (std::pair<std::string, std::string>{"speed", speed})) << i;
         EXPECT_EQ(s.params[1], (std::pair<std::string, std::string>{"algorithm", algorithm})) << i;
-        keys.insert(s.key());
+        keys.insert(s.Key());
       }
   EXPECT_EQ(keys.size(), 36u);
   // Expansion is deterministic.
@@ -62,7 +62,7 @@ speed = [1, 2.5, 4]
 algorithm = ["dsr", "aodv", "olsr"]
 )",
                                        "study.toml"));
-  for (size_t k = 0; k < specs.size(); ++k) EXPECT_EQ(specs[k].key(), again[k].key());
+  for (size_t k = 0; k < specs.size(); ++k) EXPECT_EQ(specs[k].Key(), again[k].Key());
 }
 
 TEST(SweepSpec, FloatRangeIsInclusiveWithoutAccumulatedError) {

@@ -149,7 +149,7 @@ TEST(SwarmController, TargetUpdateReachesEveryVehicle) {
   // already carries it one hop: vehicle k knows it in slot 2 + k - 1.
   for (uint32_t k = 1; k < 4; ++k) EXPECT_DOUBLE_EQ(learnt[k], 1.0 + k) << k;
   for (uint32_t k = 0; k < 4; ++k) {
-    EXPECT_EQ(sim.Controller().Knowledge(k).target_version(), 2u);
+    EXPECT_EQ(sim.Controller().Knowledge(k).TargetVersion(), 2u);
   }
 }
 

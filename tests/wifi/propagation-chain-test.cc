@@ -145,9 +145,9 @@ TEST(PropagationChain, ObstructionOptionsReachTheObstructionTerm) {
       ExpectSameChain(c);
       const PropagationChain built = BuildPropagationChain(c, 1, 1);
       ASSERT_NE(built.obstruction, nullptr);
-      EXPECT_EQ(built.obstruction->config().knife_edge, k);
-      EXPECT_EQ(built.obstruction->config().multi_edge, m);
-      EXPECT_EQ(built.obstruction->config().db_per_meter_inside, 0.5);
+      EXPECT_EQ(built.obstruction->Config().knife_edge, k);
+      EXPECT_EQ(built.obstruction->Config().multi_edge, m);
+      EXPECT_EQ(built.obstruction->Config().db_per_meter_inside, 0.5);
       // The term and the exposed model are one: the term's share is the model's loss.
       const LinkEnds l{{0, 2}, {25, 2}, 1.5, 1.5, 0, 1};
       std::vector<double> parts;

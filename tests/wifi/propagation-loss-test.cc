@@ -101,7 +101,7 @@ TEST(LogDistanceLossTest, DefaultReferenceLossIsNs3FriisAt5150MHz) {
   // follows from c = 3e8 m/s: 20 log10(4 pi 5.15e9 / 3e8) = 46.6779 dB.
   const double ns3_friis = 20 * std::log10(4 * std::numbers::pi * 5.15e9 / 3e8);
   EXPECT_NEAR(ns3_friis, 46.6777, 3e-4);
-  EXPECT_EQ(LogDistanceLoss().options().reference_loss_db, 46.6777);
+  EXPECT_EQ(LogDistanceLoss().Options().reference_loss_db, 46.6777);
   // With the exact c (as FriisLoss uses) it is 46.6839 dB: the default sits
   // 0.0062 dB below true free space at 1 m, kept for parity with ns-3.
   const double exact = FriisLoss().LossDb(At(1), 5.15e9);

@@ -41,7 +41,7 @@ class TempFile {
     path_ = buf.data();
   }
   ~TempFile() { std::remove(path_.c_str()); }
-  const std::string& path() const { return path_; }
+  const std::string& Path() const { return path_; }
 
  private:
   std::string path_;
@@ -123,14 +123,14 @@ TEST(WifiPcapTsharkTest, Dlt105WithFcsDecodesCleanly) {
   const auto samples = Samples();
   {
     std::string error;
-    auto w = PcapWriter::Open(tmp.path(), kLinkTypeIeee80211, &error);
+    auto w = PcapWriter::Open(tmp.Path(), kLinkTypeIeee80211, &error);
     ASSERT_NE(w, nullptr) << error;
     for (size_t i = 0; i < samples.size(); ++i) {
       w->Write(MicroSeconds(int64_t(100 * i)),
                EmitMpdu(samples[i].header, samples[i].body, FcsMode::kPresent));
     }
   }
-  const auto rows = SplitRows(RunCommand(TsharkCommand(tmp.path())));
+  const auto rows = SplitRows(RunCommand(TsharkCommand(tmp.Path())));
   ASSERT_EQ(rows.size(), samples.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
@@ -157,14 +157,14 @@ TEST(WifiPcapTsharkTest, DetectsCorruptedFcs) {
   if (!HaveTshark()) GTEST_SKIP() << "tshark not installed";
   TempFile tmp("badfcs");
   {
-    auto w = PcapWriter::Open(tmp.path(), kLinkTypeIeee80211, nullptr);
+    auto w = PcapWriter::Open(tmp.Path(), kLinkTypeIeee80211, nullptr);
     ASSERT_NE(w, nullptr);
     Bytes f = EmitMpdu(Ieee80211HeaderRepr::Ack(Mac48Address::FromNodeIndex(3), 0), {},
                        FcsMode::kPresent);
     f[5] ^= 0x10;
     w->Write(MicroSeconds(1), f);
   }
-  const auto rows = SplitRows(RunCommand(TsharkCommand(tmp.path())));
+  const auto rows = SplitRows(RunCommand(TsharkCommand(tmp.Path())));
   ASSERT_EQ(rows.size(), 1u);
   ASSERT_GE(rows[0].size(), 5u);
   EXPECT_EQ(rows[0][4], "0");  // 0 = bad
@@ -183,7 +183,7 @@ TEST(WifiPcapTsharkTest, RadiotapDecodesCleanly) {
   rt.antenna_signal_dbm = -61;
   rt.antenna_noise_dbm = -96;
   {
-    auto w = PcapWriter::Open(tmp.path(), kLinkTypeIeee80211Radiotap, nullptr);
+    auto w = PcapWriter::Open(tmp.Path(), kLinkTypeIeee80211Radiotap, nullptr);
     ASSERT_NE(w, nullptr);
     for (size_t i = 0; i < samples.size(); ++i) {
       const Bytes mpdu = EmitMpdu(samples[i].header, samples[i].body, FcsMode::kPresent);
@@ -194,7 +194,7 @@ TEST(WifiPcapTsharkTest, RadiotapDecodesCleanly) {
     }
   }
   const auto rows = SplitRows(
-      RunCommand(TsharkCommand(tmp.path(),
+      RunCommand(TsharkCommand(tmp.Path(),
                                "-e radiotap.length -e radiotap.flags.fcs -e radiotap.datarate "
                                "-e radiotap.channel.freq -e radiotap.channel.flags.cck "
                                "-e radiotap.channel.flags.2ghz -e radiotap.dbm_antsignal "

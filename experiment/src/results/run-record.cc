@@ -40,7 +40,7 @@ bool SameReal(double a, double b) { return a == b || (std::isnan(a) && std::isna
 
 }  // namespace
 
-std::string RunSpec::key() const {
+std::string RunSpec::Key() const {
   ParamList sorted = params;
   std::sort(sorted.begin(), sorted.end());
   std::string out;

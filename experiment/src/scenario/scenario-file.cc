@@ -29,10 +29,9 @@ static_assert(std::is_same_v<size_t, uint64_t>,
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-using Ref =
-    std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*, std::string*,
-                 Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*, ExchangeMode*,
-                 WifiStandard*>;
+using Ref = std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*,
+                         std::string*, Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*,
+                         ExchangeMode*, WifiStandard*>;
 
 // Allowed interval of a number (closed unless *_open).
 struct Range {
@@ -903,7 +902,7 @@ std::string ToToml(const SwarmScenario& scenario) {
 
 std::string AlgorithmName(const SwarmScenario& s) {
   if (s.algorithm == 1) return "alg1";
-  return s.exchange == ExchangeMode::kInband ? "alg2-inband" : "alg2-ideal";
+  return "alg2-" + std::string(EnumToString(s.exchange));
 }
 
 std::vector<KeyInfo> DocumentedKeys() {

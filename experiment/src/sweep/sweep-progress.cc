@@ -71,7 +71,7 @@ std::string FormatProgressLine(const SweepProgress& p) {
     line += "starting; " + std::to_string(p.skipped) + " already in the database";
     return line;
   }
-  line += p.last_record->status + "  " + p.last_spec->key();
+  line += p.last_record->status + "  " + p.last_spec->Key();
   if (p.last_record->status != "ok") line += ": " + p.last_record->error;
   return line + "  " + Tail(p);
 }
@@ -107,7 +107,7 @@ void ProgressPrinter::operator()(const SweepProgress& p) {
   // A failure is worth a line of its own above the bar: it would be gone at
   // the next redraw.
   if (p.last_record != nullptr && p.last_record->status != "ok")
-    std::fprintf(out_, "\r\033[Kfailed  %s: %s\n", p.last_spec->key().c_str(),
+    std::fprintf(out_, "\r\033[Kfailed  %s: %s\n", p.last_spec->Key().c_str(),
                  p.last_record->error.c_str());
   std::fprintf(out_, "\r\033[K%s", FormatProgressBar(p, width - 1).c_str());
   std::fflush(out_);

@@ -14,7 +14,7 @@ std::vector<size_t> SweepRunner::Pending(const std::vector<results::RunSpec>& sp
   std::set<std::string> seen;
   std::vector<size_t> pending;
   for (size_t i = 0; i < specs.size(); ++i) {
-    std::string key = specs[i].key();
+    std::string key = specs[i].Key();
     if (done.count(key) == 0 && seen.insert(std::move(key)).second) pending.push_back(i);
   }
   return pending;
@@ -23,7 +23,7 @@ std::vector<size_t> SweepRunner::Pending(const std::vector<results::RunSpec>& sp
 SweepSummary SweepRunner::RunWith(const std::vector<results::RunSpec>& specs,
                                   const Executor& executor, int workers) {
   std::set<std::string> distinct;
-  for (const results::RunSpec& s : specs) distinct.insert(s.key());
+  for (const results::RunSpec& s : specs) distinct.insert(s.Key());
   const std::vector<size_t> pending = Pending(specs);
 
   SweepSummary summary;
@@ -35,7 +35,7 @@ SweepSummary SweepRunner::RunWith(const std::vector<results::RunSpec>& specs,
   executor(specs, pending, [&](size_t index, results::RunRecord record) {
     const results::RunSpec& spec = specs[index];
     if (record.swarmnet_version.empty()) record.swarmnet_version = options_.swarmnet_version;
-    db_.WriteRun(record, options_.sweep, spec.key());
+    db_.WriteRun(record, options_.sweep, spec.Key());
     ++summary.ran;
     if (record.status != "ok") ++summary.failed;
     if (options_.progress) options_.progress(tracker.Finished(spec, record));

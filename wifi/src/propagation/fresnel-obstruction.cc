@@ -151,10 +151,10 @@ double FresnelObstructionLoss::LossDb(Vec2 a, Vec2 b, double wavelength_m,
     if (o.IsCircle()) {
       // The circle's extreme points across the path lie on the perpendicular
       // through its centre.
-      const ProfilePoint c = to_profile(o.center());
+      const ProfilePoint c = to_profile(o.Center());
       if (!(c.u > 0 && c.u < D)) return;
-      e.tip[0] = {c.u, c.w + o.radius()};
-      e.tip[1] = {c.u, c.w - o.radius()};
+      e.tip[0] = {c.u, c.w + o.Radius()};
+      e.tip[1] = {c.u, c.w - o.Radius()};
       e.usable[0] = e.usable[1] = true;
     } else {
       // Candidate tips: the vertices within the path's span and the points
@@ -175,7 +175,7 @@ double FresnelObstructionLoss::LossDb(Vec2 a, Vec2 b, double wavelength_m,
         if (-p.w * k > best[1]) best[1] = -p.w * k, e.tip[1] = p;
         if (-std::abs(p.w) * k > best[2]) best[2] = -std::abs(p.w) * k, clear = p;
       };
-      const auto verts = o.vertices();
+      const auto verts = o.Vertices();
       for (size_t i = 0; i < verts.size(); ++i) {
         const ProfilePoint p = to_profile(verts[i]);
         const ProfilePoint q = to_profile(verts[(i + 1) % verts.size()]);

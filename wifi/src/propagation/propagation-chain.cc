@@ -35,7 +35,7 @@ PropagationChain BuildPropagationChain(const PropagationChainConfig& config, uin
   }
   if (config.obstacles != nullptr) {
     out.obstruction =
-        &chain.Emplace<ObstructionLossModel>(*config.obstacles, config.obstruction).obstruction();
+        &chain.Emplace<ObstructionLossModel>(*config.obstacles, config.obstruction).Obstruction();
   }
   return out;
 }

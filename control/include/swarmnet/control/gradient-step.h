@@ -116,9 +116,9 @@ class GradientStepper {
   // Temperature of the k-th annealing slot (k >= 1): T0 / ln(k + 1).
   double Temperature(int k) const;
 
-  const StepConfig& step_config() const { return step_; }
-  const EscapeConfig& escape_config() const { return escape_; }
-  bool escaping() const { return escape_left_ > 0; }
+  const StepConfig& GetStepConfig() const { return step_; }
+  const EscapeConfig& GetEscapeConfig() const { return escape_; }
+  bool Escaping() const { return escape_left_ > 0; }
 
  private:
   bool Stuck(Vec2 p, const FieldInput& in) const;

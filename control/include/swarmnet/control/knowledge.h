@@ -41,8 +41,8 @@ class KnowledgeBase {
  public:
   explicit KnowledgeBase(uint32_t self, KnowledgeConfig config = {});
 
-  uint32_t self() const { return self_; }
-  const KnowledgeConfig& config() const { return config_; }
+  uint32_t Self() const { return self_; }
+  const KnowledgeConfig& Config() const { return config_; }
 
   void SetOwnPosition(Vec2 p, Time now);
   std::optional<Vec2> OwnPosition() const;
@@ -61,8 +61,8 @@ class KnowledgeBase {
   int Expire(Time now);
 
   const KnowledgeItem* Find(KnowledgeKind kind, uint32_t subject) const;
-  std::optional<Target> target() const;
-  uint32_t target_version() const;  // 0: no target known
+  std::optional<Target> GetTarget() const;
+  uint32_t TargetVersion() const;  // 0: no target known
   int size() const { return static_cast<int>(items_.size()); }
   // All items, ordered by (kind, subject): what a broadcast carries.
   std::vector<KnowledgeItem> Items() const;

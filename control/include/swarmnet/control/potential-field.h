@@ -88,8 +88,8 @@ class PotentialField {
   Eigen::Vector2d Gradient(Eigen::Vector2d p, const FieldInput& in) const;
   Vec2 Gradient(Vec2 p, const FieldInput& in) const;
 
-  const PotentialWeights& weights() const { return weights_; }
-  const PotentialTerms& terms() const { return terms_; }
+  const PotentialWeights& Weights() const { return weights_; }
+  const PotentialTerms& TermParameters() const { return terms_; }
 
  private:
   PotentialWeights weights_;

@@ -56,25 +56,25 @@ class World {
   // could kill before it can be seen).
   explicit World(WorldConfig config = {});
 
-  const WorldConfig& config() const { return config_; }
-  const Rect& area() const { return config_.area; }
+  const WorldConfig& Config() const { return config_; }
+  const Rect& Area() const { return config_.area; }
 
   // Obstacles: ids are ObstacleSet ids. Throws std::invalid_argument when the
   // obstacle contains a vehicle's position at time `now` or the target centre.
   int AddObstacle(Obstacle obstacle, Time now = Time{});
-  const ObstacleSet& obstacles() const { return obstacles_; }
+  const ObstacleSet& Obstacles() const { return obstacles_; }
 
   // Returns the threat id (0, 1, ...). Throws std::invalid_argument for an
   // empty function.
   uint32_t AddThreat(PositionFunction position);
-  int threat_count() const { return static_cast<int>(threats_.size()); }
+  int ThreatCount() const { return static_cast<int>(threats_.size()); }
   Vec2 ThreatPosition(uint32_t id, Time now) const;
 
   // Returns the vehicle id (0, 1, ...). Throws std::invalid_argument for an
   // empty function, or a position at `now` outside the area or inside (or on)
   // an obstacle.
   uint32_t AddVehicle(PositionFunction position, Time now = Time{});
-  int vehicle_count() const { return static_cast<int>(vehicles_.size()); }
+  int VehicleCount() const { return static_cast<int>(vehicles_.size()); }
   bool Alive(uint32_t id) const { return vehicles_.at(id).alive; }
   Vec2 VehiclePosition(uint32_t id, Time now) const { return vehicles_.at(id).position(now); }
   std::vector<uint32_t> AliveVehicles() const;
@@ -84,8 +84,8 @@ class World {
   // "none set"). Throws std::invalid_argument for a centre outside the area
   // or a negative or non-finite radius.
   void SetTarget(Target target);
-  const Target& target() const { return target_; }
-  uint32_t target_version() const { return target_version_; }
+  const Target& GetTarget() const { return target_; }
+  uint32_t TargetVersion() const { return target_version_; }
   bool InsideTarget(Vec2 p) const { return target_version_ > 0 && target_.Contains(p); }
 
   // Everything within `range` of p at `now`: alive vehicles other than

@@ -61,7 +61,7 @@ class Mac48Address {
   constexpr void CopyTo(uint8_t* out) const {
     for (size_t i = 0; i < kLen; ++i) out[i] = bytes_[i];
   }
-  constexpr const std::array<uint8_t, kLen>& bytes() const { return bytes_; }
+  constexpr const std::array<uint8_t, kLen>& Bytes() const { return bytes_; }
 
   constexpr bool IsBroadcast() const { return *this == Broadcast(); }
   // Group (multicast or broadcast) addresses have the I/G bit set.
@@ -84,7 +84,7 @@ template <>
 struct std::hash<swarmnet::Mac48Address> {
   size_t operator()(const swarmnet::Mac48Address& a) const noexcept {
     uint64_t v = 0;
-    for (uint8_t b : a.bytes()) v = (v << 8) | b;
+    for (uint8_t b : a.Bytes()) v = (v << 8) | b;
     return std::hash<uint64_t>{}(v);
   }
 };

@@ -61,7 +61,7 @@ class PcapWriter {
 
   // False once a write to the file has failed (disk full, ...).
   bool Ok() const { return ok_; }
-  const std::string& path() const { return path_; }
+  const std::string& Path() const { return path_; }
 
  private:
   PcapWriter(std::FILE* file, std::string path);

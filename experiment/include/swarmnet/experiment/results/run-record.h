@@ -24,7 +24,7 @@ struct RunSpec {
   // seed and run, as "scenario|name=value,...|seed=S|run=R" with '%', '|',
   // ',' and '=' inside names and values percent-encoded, so distinct specs
   // never share a key and the order the params were given in does not matter.
-  std::string key() const;
+  std::string Key() const;
 };
 
 struct RunRecord {

@@ -41,7 +41,7 @@ class ObstacleSet {
   int size() const { return static_cast<int>(obstacles_.size()); }
   bool empty() const { return obstacles_.empty(); }
   const Obstacle& operator[](int id) const { return obstacles_[static_cast<size_t>(id)]; }
-  std::span<const Obstacle> obstacles() const { return obstacles_; }
+  std::span<const Obstacle> Obstacles() const { return obstacles_; }
 
   // Obstacles whose bounding box comes within half_width of the segment, i.e.
   // meets the capsule (segment swept by a disc of that radius). A superset of

@@ -32,13 +32,13 @@ class Obstacle {
   // folding-back edges) or zero area.
   static Obstacle Polygon(std::vector<Vec2> vertices);
 
-  Shape shape() const { return shape_; }
+  Shape GetShape() const { return shape_; }
   bool IsCircle() const { return shape_ == Shape::kCircle; }
   // Circle only (for a polygon: the bounding-box centre, and radius 0).
-  Vec2 center() const { return center_; }
-  double radius() const { return radius_; }
+  Vec2 Center() const { return center_; }
+  double Radius() const { return radius_; }
   // Polygon only (empty for a circle); counter-clockwise, not closed.
-  std::span<const Vec2> vertices() const { return vertices_; }
+  std::span<const Vec2> Vertices() const { return vertices_; }
   const Rect& Bounds() const { return bounds_; }
 
   // Closed region: boundary points are contained.

@@ -69,7 +69,7 @@ class FresnelObstructionLoss {
   // Keeps a reference: the obstacle set must outlive this object.
   FresnelObstructionLoss(const ObstacleSet& obstacles, ObstructionConfig config = {});
 
-  const ObstructionConfig& config() const { return config_; }
+  const ObstructionConfig& Config() const { return config_; }
 
   // Excess loss in dB (>= 0) of the link a -> b at the given wavelength;
   // symmetric in a and b. Throws std::invalid_argument for a non-positive or

@@ -31,7 +31,7 @@ class FriisLoss final : public PropagationLossModel {
   // Throws std::invalid_argument for a negative or non-finite option.
   explicit FriisLoss(FriisOptions options = {});
 
-  const FriisOptions& options() const { return options_; }
+  const FriisOptions& Options() const { return options_; }
 
   double LossDb(const LinkEnds& link, double frequency_hz) const override;
   double MinLossDb(const LinkBound& b) const override {

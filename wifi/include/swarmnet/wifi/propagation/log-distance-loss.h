@@ -33,7 +33,7 @@ class LogDistanceLoss final : public PropagationLossModel {
   static LogDistanceLoss ForFrequency(double frequency_hz, double exponent = 3,
                                       double reference_distance_m = 1);
 
-  const LogDistanceOptions& options() const { return options_; }
+  const LogDistanceOptions& Options() const { return options_; }
 
   double LossDb(const LinkEnds& link, double frequency_hz) const override;
   double MinLossDb(const LinkBound& b) const override { return LossDbAt(b.distance_m); }

@@ -30,7 +30,7 @@ class ObstructionLossModel final : public PropagationLossModel {
         obstruction_(owned_.get()) {}
   ObstructionLossModel(const ObstacleSet&&, ObstructionConfig) = delete;
 
-  const FresnelObstructionLoss& obstruction() const { return *obstruction_; }
+  const FresnelObstructionLoss& Obstruction() const { return *obstruction_; }
 
   double LossDb(const LinkEnds& link, double frequency_hz) const override;
   const char* Name() const override { return "fresnel-obstruction"; }

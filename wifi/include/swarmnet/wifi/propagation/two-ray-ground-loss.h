@@ -28,7 +28,7 @@ class TwoRayGroundLoss final : public PropagationLossModel {
   // Throws std::invalid_argument for a negative or non-finite option.
   explicit TwoRayGroundLoss(TwoRayGroundOptions options = {});
 
-  const TwoRayGroundOptions& options() const { return options_; }
+  const TwoRayGroundOptions& Options() const { return options_; }
 
   // Throws std::invalid_argument unless both antenna heights are finite and
   // > 0 (the reflected-ray law has log10(ht hr)).

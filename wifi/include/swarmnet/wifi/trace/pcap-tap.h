@@ -39,7 +39,7 @@ class WifiPcapTap : public SimObject {
   WifiPcapTap(Simulation& sim, WifiNetDevice& device, const std::string& path, PcapFormat format);
   ~WifiPcapTap() override;
   uint64_t Records() const { return records_; }
-  const std::string& Path() const { return writer_->path(); }
+  const std::string& Path() const { return writer_->Path(); }
 
  private:
   void Record(const Packet& psdu, const WifiMode& mode, Preamble preamble, const RxInfo* rx);
