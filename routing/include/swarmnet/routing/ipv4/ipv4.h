@@ -179,7 +179,7 @@ class Ipv4 : public NodeComponent {
  private:
   ProtocolHandler* FindProtocol(uint8_t protocol);
   void Drop(const Packet& p, Ipv4DropReason reason);
-  void OnTxStatus(uint32_t ifindex, Mac48Address next_hop, const Packet& msdu, bool delivered);
+  void OnTxStatus(uint32_t ifindex, Mac48Address next_hop, const Packet& datagram, bool delivered);
 
   Node& node_;
   LogComponent log_;
