@@ -166,6 +166,20 @@ TEST(ScenarioFile, OutOfRangeNamesTheRange) {
   EXPECT_NE(n.find("t.toml:18: run.snapshot: -1 is out of range"), std::string::npos) << n;
 }
 
+// Keys that would change nothing are not offered (issue #14): R_e has one
+// key (world.kill_radius), and DSR's network-layer acknowledgement settings
+// are gone with the acknowledgements themselves.
+TEST(ScenarioFile, KeysWithoutEffectAreUnknown) {
+  const std::string k = ErrorOf(std::string(kBase) + "[controller.terms]\nkill_radius = 2\n");
+  EXPECT_NE(k.find("controller.terms.kill_radius: unknown key"), std::string::npos) << k;
+  for (const char* key :
+       {"rexmt_buffer_size = 50", "max_maint_hold_time = 0.25", "max_maint_rexmt = 2",
+        "try_passive_acks = 1", "passive_ack_timeout = 0.1"}) {
+    const std::string e = ErrorOf(std::string(kBase) + "[dsr]\n" + key + "\n");
+    EXPECT_NE(e.find("unknown key"), std::string::npos) << key << ": " << e;
+  }
+}
+
 TEST(ScenarioFile, ImpossibleGeometryPointsAtTheKey) {
   // Vehicle 1 inside obstacle 0 (centre (20, 20), radius 3): line 6 sets starts.
   std::string inside = kBase;

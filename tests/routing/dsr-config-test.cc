@@ -22,11 +22,6 @@ TEST(DsrConfig, DefaultsAreRfc4728Section9) {
   EXPECT_EQ(c.max_request_period, Seconds(10));
   EXPECT_EQ(c.request_period, MilliSeconds(500));
   EXPECT_EQ(c.nonprop_request_timeout, MilliSeconds(30));
-  EXPECT_EQ(c.rexmt_buffer_size, 50u);
-  EXPECT_EQ(c.max_maint_hold_time, MilliSeconds(250));
-  EXPECT_EQ(c.max_maint_rexmt, 2u);
-  EXPECT_EQ(c.try_passive_acks, 1u);
-  EXPECT_EQ(c.passive_ack_timeout, MilliSeconds(100));
   EXPECT_EQ(c.grat_reply_holdoff, Seconds(1));
   EXPECT_EQ(c.max_salvage_count, 15u);
   // ns-3 DsrRouting MaxSendBuffLen / MaxCacheLen.
@@ -87,15 +82,6 @@ TEST(DsrConfig, ValidateNamesTheBadField) {
   c = {};
   c.route_cache_capacity = 0;
   ExpectRejected(c, "route_cache_capacity");
-  c = {};
-  c.passive_ack_timeout = Time();
-  ExpectRejected(c, "passive_ack_timeout");
-  c = {};
-  c.max_maint_hold_time = Time();
-  ExpectRejected(c, "max_maint_hold_time");
-  c = {};
-  c.rexmt_buffer_size = 0;
-  ExpectRejected(c, "rexmt_buffer_size");
 }
 
 }  // namespace

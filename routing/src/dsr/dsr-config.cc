@@ -43,9 +43,6 @@ void DsrConfig::Validate() const {
                                 max_request_period.ToString());
   }
   RequirePositive(nonprop_request_timeout, "nonprop_request_timeout");
-  RequireAtLeast(rexmt_buffer_size, 1, "rexmt_buffer_size");
-  RequirePositive(max_maint_hold_time, "max_maint_hold_time");
-  RequirePositive(passive_ack_timeout, "passive_ack_timeout");
   if (grat_reply_holdoff.IsNegative()) {
     throw std::invalid_argument("DsrConfig.grat_reply_holdoff must be >= 0 s (got " +
                                 grat_reply_holdoff.ToString() + ")");
@@ -86,12 +83,6 @@ void DsrConfig::Bind(CommandLine& cmd, const std::string& prefix) {
   add("request-period", "RequestPeriod, first propagating Request wait", request_period);
   add("nonprop-request-timeout", "NonpropRequestTimeout, wait after the hop-limit-1 Request",
       nonprop_request_timeout);
-  add("rexmt-buffer-size", "RexmtBufferSize (unused with link-layer acks)", rexmt_buffer_size);
-  add("max-maint-hold-time", "MaxMaintHoldTime (unused with link-layer acks)", max_maint_hold_time);
-  add("max-maint-rexmt", "MaxMaintRexmt (unused with link-layer acks)", max_maint_rexmt);
-  add("try-passive-acks", "TryPassiveAcks (unused with link-layer acks)", try_passive_acks);
-  add("passive-ack-timeout", "PassiveAckTimeout (unused with link-layer acks)",
-      passive_ack_timeout);
   add("grat-reply-holdoff", "GratReplyHoldoff, per (source, last hop)", grat_reply_holdoff);
   add("max-salvage-count", "MAX_SALVAGE_COUNT, salvages of one packet", max_salvage_count);
   add("send-buffer-capacity", "packets in the send buffer", send_buffer_capacity);

@@ -51,17 +51,11 @@ struct DsrConfig {
   Time request_period = MilliSeconds(500);
   // Wait after the first, non-propagating (hop limit 1) Route Request.
   Time nonprop_request_timeout = MilliSeconds(30);
-  // RexmtBufferSize: packets held for Route Maintenance (§4.4).
-  size_t rexmt_buffer_size = 50;  // packets
-  // MaxMaintHoldTime: longest a packet waits in the maintenance buffer for
-  // the next hop's acknowledgement (§8.3).
-  Time max_maint_hold_time = MilliSeconds(250);
-  // MaxMaintRexmt: retransmissions to one next hop before declaring the link
-  // broken (§8.3.3).
-  uint32_t max_maint_rexmt = 2;  // retransmissions
-  // TryPassiveAcks / PassiveAckTimeout: passive acknowledgement (§3.4.2, §8.3.2).
-  uint32_t try_passive_acks = 1;  // attempts
-  Time passive_ack_timeout = MilliSeconds(100);
+  // RFC 4728's network-layer and passive acknowledgements (RexmtBufferSize,
+  // MaxMaintHoldTime, MaxMaintRexmt, TryPassiveAcks, PassiveAckTimeout; §3.4,
+  // §8.3) have no setting here: route maintenance uses the 802.11 MAC's
+  // link-layer acknowledgements only (docs/models/dsr.md), so such settings
+  // would change nothing.
   // GratReplyHoldoff: at most one gratuitous Route Reply per (originator,
   // last hop) in this time (§4.7, §8.4.3).
   Time grat_reply_holdoff = Seconds(1);
