@@ -180,6 +180,23 @@ TEST(ScenarioFile, KeysWithoutEffectAreUnknown) {
   }
 }
 
+// Durations print as the exact decimal of their nanoseconds, so a params row
+// can be matched with `WHERE value = 30` (issue #14: it held
+// 30.000000000000004), and they parse back to the same nanoseconds.
+TEST(ScenarioFile, DurationsPrintAsExactDecimals) {
+  const SwarmScenario s = PaperScenario(2);
+  const std::string toml = ToToml(s);
+  EXPECT_NE(toml.find("\nsend_buffer_timeout = 30\n"), std::string::npos) << toml;
+  EXPECT_NE(toml.find("\nnonprop_request_timeout = 0.03\n"), std::string::npos) << toml;
+  std::map<std::string, std::string> params;
+  for (const auto& [k, v] : EffectiveParams(s)) params[k] = v;
+  EXPECT_EQ(params["dsr.send_buffer_timeout"], "30");
+  EXPECT_EQ(params["dsr.nonprop_request_timeout"], "0.03");
+  const SwarmScenario back = ParseScenario(toml, "round-trip.toml");
+  EXPECT_EQ(back.dsr.send_buffer_timeout, s.dsr.send_buffer_timeout);
+  EXPECT_EQ(back.dsr.nonprop_request_timeout, s.dsr.nonprop_request_timeout);
+}
+
 TEST(ScenarioFile, ImpossibleGeometryPointsAtTheKey) {
   // Vehicle 1 inside obstacle 0 (centre (20, 20), radius 3): line 6 sets starts.
   std::string inside = kBase;

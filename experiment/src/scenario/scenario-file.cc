@@ -275,6 +275,23 @@ std::string FormatDouble(double v) {
   return std::string(buf, r.ptr);
 }
 
+// A duration as the exact decimal of its nanoseconds ("30", "0.03", "2.5"):
+// Time::Seconds() multiplies by 1e-9, and 3e10 * 1e-9 prints as
+// 30.000000000000004, which breaks `WHERE value = 30` in the params table.
+// The decimal parses back to the same nanoseconds.
+std::string FormatSeconds(Time t) {
+  const int64_t ns = t.NanoSeconds();
+  const uint64_t a = ns < 0 ? 0 - static_cast<uint64_t>(ns) : static_cast<uint64_t>(ns);
+  std::string out = (ns < 0 ? "-" : "") + std::to_string(a / 1'000'000'000);
+  if (uint64_t frac = a % 1'000'000'000; frac != 0) {
+    std::string digits = std::to_string(frac);
+    digits.insert(0, 9 - digits.size(), '0');
+    digits.erase(digits.find_last_not_of('0') + 1);
+    out += "." + digits;
+  }
+  return out;
+}
+
 // Integers print as integers; TOML integers are int64, so that is the top.
 std::string FormatBound(double v, bool integer) {
   if (!integer) return FormatDouble(v);
@@ -635,7 +652,7 @@ std::string FormatRef(const Ref& ref, bool toml) {
         if constexpr (std::is_same_v<V, double>) {
           return FormatDouble(*p);
         } else if constexpr (std::is_same_v<V, Time>) {
-          return FormatDouble(p->Seconds());
+          return FormatSeconds(*p);
         } else if constexpr (std::is_same_v<V, bool>) {
           return *p ? "true" : "false";
         } else if constexpr (std::is_same_v<V, std::string>) {
