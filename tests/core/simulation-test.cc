@@ -89,13 +89,23 @@ TEST(Simulation, EventCanCancelAnotherAndItselfIsNotPending) {
 }
 
 TEST(Simulation, ManyCancellationsArePurged) {
+  // Three of every four cancelled: stale keys come to outnumber live events,
+  // so the queue purges them on the way (tests/core/event-queue-test.cc
+  // checks the purge itself).
   Simulation sim;
   std::vector<EventId> ids;
-  for (int i = 0; i < 10000; ++i) ids.push_back(sim.Schedule(MicroSeconds(i + 1), [] {}));
-  for (int i = 0; i < 10000; i += 2) sim.Cancel(ids[i]);
-  EXPECT_EQ(sim.PendingEventCount(), 5000u);
+  std::vector<int> ran;
+  for (int i = 0; i < 10000; ++i) {
+    ids.push_back(sim.Schedule(MicroSeconds(i + 1), [&ran, i] { ran.push_back(i); }));
+  }
+  for (int i = 0; i < 10000; ++i) {
+    if (i % 4 != 0) sim.Cancel(ids[i]);
+  }
+  EXPECT_EQ(sim.PendingEventCount(), 2500u);
   sim.Run();
-  EXPECT_EQ(sim.EventCount(), 5000u);
+  EXPECT_EQ(sim.EventCount(), 2500u);
+  ASSERT_EQ(ran.size(), 2500u);
+  for (size_t k = 0; k < ran.size(); ++k) EXPECT_EQ(ran[k], static_cast<int>(4 * k));
 }
 
 TEST(Simulation, RunUntilAndStop) {
