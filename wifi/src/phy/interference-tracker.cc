@@ -28,6 +28,8 @@ Time InterferenceTracker::EnergyBelow(Time now, double threshold_w) const {
   for (const Signal& s : signals_)
     if (s.start <= now && now < s.end) scratch_.push_back(s.end);
   std::sort(scratch_.begin(), scratch_.end());
+  // Each end time once: the loop below takes off every signal ending then.
+  scratch_.erase(std::unique(scratch_.begin(), scratch_.end()), scratch_.end());
   for (Time end : scratch_) {
     for (const Signal& s : signals_)
       if (s.start <= now && s.end == end) e -= s.power_w;
