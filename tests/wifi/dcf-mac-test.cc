@@ -8,6 +8,7 @@
 #include "swarmnet/core/mobility-model.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/wifi/helper/wifi-helper.h"
+#include "swarmnet/wifi/wire/fcs.h"
 #include "swarmnet/wifi/wire/ieee80211-header.h"
 
 namespace swarmnet {
@@ -170,6 +171,116 @@ TEST(DcfMac, ThirdPartiesSetTheirNavFromRtsAndData) {
   EXPECT_EQ(net.delivered[1], 1);
   EXPECT_GE(net.Mac(2).nav_updates, 1u);  // the bystander deferred
   EXPECT_EQ(net.Mac(2).cts_tx, 0u);
+}
+
+// The RTS NAV-reset rule (IEEE 802.11-2016 §10.3.2.4): a station that set
+// its NAV from an RTS may reset it if no PHY-RXSTART.indication follows
+// within (2 x aSIFSTime) + CTS_Time + aRxPHYStartDelay + (2 x aSlotTime) of
+// the RTS's end. Frames are put on the air straight through node 0's PHY (no
+// MAC behind them, so nothing is retried) and node 1, 10 m away, listens.
+// 802.11b, long preamble: SIFS 10 us, slot 20 us, aRxPHYStartDelay 192 us,
+// CTS (14 octets at 1 Mbit/s) 192 + 112 = 304 us: the window is
+// 20 + 304 + 192 + 40 = 556 us.
+constexpr Time kNavResetWindow = MicroSeconds(556);
+
+// Puts the frame `h` (no body) on the air from `from`'s PHY at 1 Mbit/s.
+void InjectAt(Net& net, size_t from, const wire::Ieee80211HeaderRepr& h, Time at) {
+  net.sim.ScheduleAt(at, [&net, from, h] {
+    Packet psdu(0);
+    h.Emit(psdu.Prepend(h.BufferLen()));
+    psdu.Append(wire::kFcsLen);
+    wire::WriteFcs(psdu.MutableBytes());
+    net.dev[from]->Phy().Send(std::move(psdu), *FindMode(WifiStandard::k80211b, 1));
+  });
+}
+
+// Nodes 0 (sender) and 1 (listener) 10 m apart; the frames are addressed to
+// a station that does not exist, so nobody answers.
+struct NavNet : Net {
+  NavNet() : Net({{0, 0}, {10, 0}}) {}
+  static constexpr Mac48Address kNobody = Mac48Address::FromNodeIndex(99);
+  Time NavEnd() { return dev[1]->Mac().Access().NavEnd(); }
+  // RTS at 1 ms: 20 octets at 1 Mbit/s, 192 + 160 = 352 us on air, heard at
+  // node 1 33 ns later (10 m).
+  static constexpr Time kRtsEndAtListener = MicroSeconds(1352) + NanoSeconds(33);
+  void SendRts(uint16_t duration_us) {
+    InjectAt(*this, 0, wire::Ieee80211HeaderRepr::Rts(kNobody, dev[0]->Address(), duration_us),
+             MilliSeconds(1));
+  }
+};
+
+TEST(DcfMac, NavFromAnRtsIsResetWhenNoFrameFollows) {
+  NavNet net;
+  Time rts_heard;
+  net.dev[1]->Mac().mpdu_rx.Connect(
+      [&](const Packet&, const RxInfo&) { rts_heard = net.sim.Now(); });
+  net.SendRts(1000);
+  const Time t = NavNet::kRtsEndAtListener;
+  std::vector<Time> nav_at;  // NavEnd just before and just after the window closes
+  std::vector<uint64_t> resets_at;
+  for (Time probe : {t + kNavResetWindow - NanoSeconds(1), t + kNavResetWindow + NanoSeconds(1)}) {
+    net.sim.ScheduleAt(probe, [&] {
+      nav_at.push_back(net.NavEnd());
+      resets_at.push_back(net.Mac(1).nav_resets);
+    });
+  }
+  net.sim.Run();
+  EXPECT_EQ(rts_heard, t);
+  ASSERT_EQ(nav_at.size(), 2u);
+  EXPECT_EQ(nav_at[0], t + MicroSeconds(1000));  // set from the RTS's Duration
+  EXPECT_EQ(resets_at[0], 0u);
+  EXPECT_EQ(nav_at[1], t + kNavResetWindow);  // reset when the window closed
+  EXPECT_EQ(resets_at[1], 1u);
+  EXPECT_EQ(net.Mac(1).nav_updates, 1u);
+  EXPECT_EQ(net.Mac(1).nav_resets, 1u);
+}
+
+TEST(DcfMac, NavFromAnRtsIsKeptWhenAFrameStartsInTheWindow) {
+  // An ACK with Duration 0 (it does not touch the NAV itself) from node 0,
+  // starting 555 us or 557 us after the RTS ended: heard 1 us before or
+  // after the window closes.
+  for (int64_t after_us : {555, 557}) {
+    NavNet net;
+    net.SendRts(1000);
+    InjectAt(net, 0, wire::Ieee80211HeaderRepr::Ack(NavNet::kNobody, 0),
+             MicroSeconds(1352 + after_us));
+    const Time t = NavNet::kRtsEndAtListener;
+    Time nav_after_window;
+    net.sim.ScheduleAt(t + kNavResetWindow + NanoSeconds(1),
+                       [&] { nav_after_window = net.NavEnd(); });
+    std::vector<Time> rx_starts;
+    net.dev[1]->Phy().rx_begin.Connect(
+        [&](const Packet&, const RxInfo&) { rx_starts.push_back(net.sim.Now()); });
+    net.sim.Run();
+    ASSERT_EQ(rx_starts.size(), 2u) << after_us;
+    EXPECT_EQ(rx_starts[1], t + MicroSeconds(after_us)) << after_us;
+    EXPECT_EQ(net.Mac(1).nav_updates, 1u) << after_us;
+    if (after_us < 556) {
+      EXPECT_EQ(nav_after_window, t + MicroSeconds(1000));
+      EXPECT_EQ(net.Mac(1).nav_resets, 0u);
+    } else {
+      EXPECT_EQ(nav_after_window, t + kNavResetWindow);
+      EXPECT_EQ(net.Mac(1).nav_resets, 1u);
+    }
+  }
+}
+
+TEST(DcfMac, NavFromADataFrameIsNotReset) {
+  // The rule is for RTS only: a data frame's Duration holds to its end.
+  // DATA with no body: 24 + 4 octets, 192 + 224 = 416 us on air.
+  NavNet net;
+  InjectAt(net, 0,
+           wire::Ieee80211HeaderRepr::Data(NavNet::kNobody, net.dev[0]->Address(),
+                                           net.dev[0]->Address(), 1, 1000),
+           MilliSeconds(1));
+  const Time t = MicroSeconds(1416) + NanoSeconds(33);
+  Time nav_after_window;
+  net.sim.ScheduleAt(t + kNavResetWindow + NanoSeconds(1),
+                     [&] { nav_after_window = net.NavEnd(); });
+  net.sim.Run();
+  EXPECT_EQ(nav_after_window, t + MicroSeconds(1000));
+  EXPECT_EQ(net.Mac(1).nav_updates, 1u);
+  EXPECT_EQ(net.Mac(1).nav_resets, 0u);
 }
 
 TEST(DcfMac, BroadcastIsSentOnceWithoutAck) {
