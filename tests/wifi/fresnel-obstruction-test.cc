@@ -128,19 +128,52 @@ TEST(FresnelObstructionTest, EdgesOnOppositeSidesForceAZigzag) {
               1e-3);
 }
 
-TEST(FresnelObstructionTest, DeygoutAtLeastSingleWorst) {
+TEST(FresnelObstructionTest, DeygoutTwoUnequalEdgesByHand) {
+  // ITU-R P.526's Deygout construction on two unequal edges whose main edge
+  // is the second one, so the sub-path that matters is on the left.
+  // Path (0,0) -> (40,0). A: circle at (10, -1), R = 2, tip w = +1 (h = 1);
+  // B: circle at (25, -0.5), R = 2.5, tip w = +2 (h = 2).
+  //   v_A = 1 * k(10, 30) = 1.4610990, v_B = 2 * k(25, 15) = 2.6136933:
+  //   B is the main edge. J(v_B) = 21.251737 dB (eq. 32), 21.342516 (eq. 31).
+  //   Left sub-path (0,0) -> (25,2) is at 0.8 at u = 10, so A needs
+  //   h' = 0.2 at d1 = 10, d2 = 15: v' = 0.2 * k(10, 15) = 0.3267117,
+  //   J = 8.852702 dB (eq. 32), 8.819724 (eq. 31). Right sub-path
+  //   (25,2) -> (40,0): no edge.
+  //   Deygout = 30.104439 dB (eq. 32), 30.162240 (eq. 31).
+  // (Taking the first edge, A, as main instead would give 16.586169 + J(B
+  // against (10,1)-(40,0): h' = 1.5, v = 2.1916485) = 36.375042 dB.)
+  // Epstein-Peterson: A against (0,0)-(25,2) as above, B against
+  // (10,1)-(40,0) = 19.788873: 28.641576 dB. Single worst: J(v_B).
+  // Eq. 31 values by Simpson's rule on the Fresnel integrals (2e5 panels),
+  // independently of the library's series and continued fraction.
   ObstacleSet world;
-  world.Add(Obstacle::Circle({8, 1.5}, 1.8));
-  world.Add(Obstacle::Circle({17, -2.5}, 2.6));
-  world.Add(Obstacle::Polygon({{24, -0.4}, {27, -0.2}, {26, 3}}));
-  for (KnifeEdgeMethod ke : {KnifeEdgeMethod::kExact, KnifeEdgeMethod::kApprox}) {
-    const double worst = FresnelObstructionLoss(world, {ke, MultiEdgeMethod::kSingleWorst})
-                             .LossDb({0, 0}, {33, 1}, kLambda);
-    const double deygout = FresnelObstructionLoss(world, {ke, MultiEdgeMethod::kDeygout})
-                               .LossDb({0, 0}, {33, 1}, kLambda);
-    EXPECT_GT(worst, 6);
-    EXPECT_GT(deygout, worst);
-  }
+  world.Add(Obstacle::Circle({10, -1}, 2));
+  world.Add(Obstacle::Circle({25, -0.5}, 2.5));
+  const Vec2 a{0, 0}, b{40, 0};
+  std::vector<EdgeReport> report;
+  EXPECT_NEAR(FresnelObstructionLoss(world, Approx(MultiEdgeMethod::kDeygout))
+                  .LossDb(a, b, kLambda, &report),
+              30.104439, 1e-5);
+  ASSERT_EQ(report.size(), 2u);  // both edges, against the direct path, by u
+  EXPECT_NEAR(report[0].v, 1.4610990, 1e-6);
+  EXPECT_NEAR(report[0].h, 1, 1e-12);
+  EXPECT_NEAR(report[1].v, 2.6136933, 1e-6);
+  EXPECT_NEAR(report[1].h, 2, 1e-12);
+  EXPECT_NEAR(FresnelObstructionLoss(world, {KnifeEdgeMethod::kExact, MultiEdgeMethod::kDeygout})
+                  .LossDb(a, b, kLambda),
+              30.162240, 1e-5);
+  EXPECT_NEAR(FresnelObstructionLoss(world, Approx(MultiEdgeMethod::kEpsteinPeterson))
+                  .LossDb(a, b, kLambda),
+              28.641576, 1e-5);
+  EXPECT_NEAR(
+      FresnelObstructionLoss(world, Approx(MultiEdgeMethod::kSingleWorst)).LossDb(a, b, kLambda),
+      21.251737, 1e-5);
+  EXPECT_NEAR(
+      FresnelObstructionLoss(world, {KnifeEdgeMethod::kExact, MultiEdgeMethod::kSingleWorst})
+          .LossDb(a, b, kLambda),
+      21.342516, 1e-5);
+  // The same from the other end: B's sub-path is then on the right.
+  EXPECT_NEAR(FresnelObstructionLoss(world, Approx()).LossDb(b, a, kLambda), 30.104439, 1e-5);
 }
 
 TEST(FresnelObstructionTest, SymmetricInEndpoints) {
