@@ -1,12 +1,17 @@
 // DSR protocol behaviour over the real 802.11 stack (RFC 4728 §3, §8):
-// discovery over a chain, route maintenance after a link break, duplicate
+// discovery over a chain, replies from cache, route maintenance after a link
+// break, salvaging and its limit, Route Errors for salvaged packets, duplicate
 // suppression and the Route Request back-off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
+#include <optional>
+#include <sstream>
+#include <variant>
 #include <vector>
 
-#include <sstream>
+#include "dsr/dsr-datagram.h"
 
 #include "swarmnet/core/command-line.h"
 #include "swarmnet/core/mobility-model.h"
@@ -178,6 +183,153 @@ TEST(DsrRouting, SalvagesOverAnotherCachedRoute) {
   net.sim.RunUntil(Seconds(12));
   EXPECT_GE(net.Dsr(1).GetCounters().salvaged, 1u);
   EXPECT_GE(net.rx_times.size(), 97u);  // the packet in flight at the break is saved
+}
+
+// Replies from cache (RFC 4728 §3.3.2, §8.2.3): node 1 holds a route to node 3,
+// so it answers node 0's first, non-propagating Route Request itself; node
+// 0 uses the route it was given and never needs a propagating Request.
+TEST(DsrRouting, ReplyFromCacheAnswersTheRequestAndTheInitiatorUsesIt) {
+  DsrNet net(Chain(4));
+  net.sim.ScheduleAt(MilliSeconds(500), [&] {
+    net.Dsr(1).Cache().Add(net.Route({1, 2, 3}), net.sim.Now());
+  });
+  std::vector<std::pair<Time, DsrRoute>> found;
+  net.Dsr(0).route_discovered.Connect(
+      [&](const DsrRoute& r) { found.emplace_back(net.sim.Now(), r); });
+  net.Flow(0, 3, 5, Seconds(1), MilliSeconds(100));
+  net.sim.RunUntil(Seconds(2));
+
+  EXPECT_EQ(net.Dsr(1).GetCounters().replies_from_cache, 1u);
+  const DsrCounters& c0 = net.Dsr(0).GetCounters();
+  EXPECT_EQ(c0.requests_originated, 1u);  // the non-propagating one was enough
+  EXPECT_EQ(c0.requests_nonpropagating, 1u);
+  EXPECT_EQ(c0.routes_discovered, 1u);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].second, net.Route({0, 1, 2, 3}));  // recorded [0, 1] + cached [1, 2, 3]
+  // Before the 30 ms non-propagating timeout would have sent a second Request.
+  EXPECT_LT(found[0].first - Seconds(1), MilliSeconds(30));
+  // The Request never reached node 3 (600 m away); the data went 0-1-2-3.
+  EXPECT_EQ(net.Dsr(3).GetCounters().requests_received, 0u);
+  EXPECT_EQ(net.Dsr(3).GetCounters().replies_from_target, 0u);
+  EXPECT_EQ(net.Dsr(0).Cache().Peek(net.Addr(3), net.sim.Now()), net.Route({0, 1, 2, 3}));
+  EXPECT_EQ(net.rx_times.size(), 5u);
+  EXPECT_EQ(net.Dsr(1).GetCounters().data_forwarded, 5u);
+  EXPECT_EQ(net.Dsr(2).GetCounters().data_forwarded, 5u);
+  EXPECT_LT(net.rx_times.front() - Seconds(1), MilliSeconds(30));
+}
+
+// The salvage limit (RFC 4728 §8.3.4, MAX_SALVAGE_COUNT): node 1 holds two
+// routes to node 3 through nodes that are gone (4, 5) and a working one
+// (1-6-7-3, longer, so tried last). The packet's own route 0-1-2-3 breaks
+// at 1 -> 2; node 1 salvages it over 1-4-3 (Salvage 1), then 1-5-3
+// (Salvage 2). With max_salvage_count = 2 the next failure drops it
+// (salvage_exhausted) although the working route is still cached; with 3
+// it is salvaged once more and delivered.
+std::vector<Vec2> SalvageWorld() {
+  return {{0, 0}, {200, 0}, {200, 5000}, {800, 0}, {200, 10000}, {200, 15000}, {400, 0}, {600, 0}};
+}
+
+struct SalvageRun {
+  DsrCounters relay;
+  std::vector<uint8_t> dropped_salvage;  // Salvage field of what node 1 dropped
+  size_t delivered = 0;
+  std::optional<DsrRoute> relay_route_at_end;
+};
+
+SalvageRun RunSalvage(uint32_t max_salvage_count) {
+  DsrConfig cfg;
+  cfg.max_salvage_count = max_salvage_count;
+  DsrNet net(SalvageWorld(), cfg);
+  net.sim.ScheduleAt(MilliSeconds(500), [&] {
+    net.Dsr(0).Cache().Add(net.Route({0, 1, 2, 3}), net.sim.Now());
+    net.Dsr(1).Cache().Add(net.Route({1, 6, 7, 3}), net.sim.Now());
+    net.Dsr(1).Cache().Add(net.Route({1, 4, 3}), net.sim.Now());
+    net.Dsr(1).Cache().Add(net.Route({1, 5, 3}), net.sim.Now());
+  });
+  SalvageRun out;
+  net.Dsr(1).drop.Connect([&](const Packet& p, DsrDropReason why) {
+    if (why != DsrDropReason::kSalvageExhausted) return;
+    auto d = DsrDatagram::Parse(p, wire::ChecksumMode::kIgnore);
+    ASSERT_TRUE(d.has_value());
+    ASSERT_NE(d->SourceRoute(), nullptr);
+    out.dropped_salvage.push_back(d->SourceRoute()->salvage);
+  });
+  net.Flow(0, 3, 1, Seconds(1), MilliSeconds(1));
+  net.sim.RunUntil(Seconds(5));
+  out.relay = net.Dsr(1).GetCounters();
+  out.delivered = net.rx_times.size();
+  out.relay_route_at_end = net.Dsr(1).Cache().Peek(net.Addr(3), net.sim.Now());
+  EXPECT_EQ(out.relay_route_at_end, net.Route({1, 6, 7, 3}));
+  return out;
+}
+
+TEST(DsrRouting, PacketSalvagedMaxSalvageCountTimesIsDropped) {
+  const SalvageRun limited = RunSalvage(2);
+  EXPECT_EQ(limited.relay.link_failures, 3u);  // 1-2, 1-4, 1-5
+  EXPECT_EQ(limited.relay.salvaged, 2u);
+  EXPECT_EQ(limited.relay.Drops(DsrDropReason::kSalvageExhausted), 1u);
+  EXPECT_EQ(limited.dropped_salvage, std::vector<uint8_t>{2});  // it had been salvaged twice
+  EXPECT_EQ(limited.delivered, 0u);
+
+  const SalvageRun one_more = RunSalvage(3);
+  EXPECT_EQ(one_more.relay.link_failures, 3u);
+  EXPECT_EQ(one_more.relay.salvaged, 3u);  // the third goes over 1-6-7-3
+  EXPECT_EQ(one_more.relay.Drops(DsrDropReason::kSalvageExhausted), 0u);
+  EXPECT_EQ(one_more.delivered, 1u);
+}
+
+// Route Errors for salvaged packets (RFC 4728 §8.3.4): the error goes to the
+// packet's IP source, not to the node that salvaged it. Node 0 sends over
+// 0-1-2-3; node 2 is gone, so node 1 salvages over 1-4-3, but node 4 does
+// not reach node 3 either (447 m). Node 4 reports the broken link 4 -> 3 to
+// node 0 (Salvage 1), through node 1, which only relays it. Node 4 is out of
+// node 0's range (283 m), and knows 4-1-0 (as from earlier traffic).
+TEST(DsrRouting, RouteErrorForASalvagedPacketGoesToTheOriginalSource) {
+  DsrNet net({{0, 0}, {200, 0}, {200, 5000}, {600, 0}, {200, 200}});
+  net.sim.ScheduleAt(MilliSeconds(500), [&] {
+    net.Dsr(0).Cache().Add(net.Route({0, 1, 2, 3}), net.sim.Now());
+    net.Dsr(1).Cache().Add(net.Route({1, 4, 3}), net.sim.Now());
+    net.Dsr(4).Cache().Add(net.Route({4, 1, 0}), net.sim.Now());
+  });
+  struct Sent {
+    Ipv4Address ip_dst;
+    wire::DsrRouteErrorRepr rerr;
+  };
+  auto errors_in = [](const Packet& p, std::vector<Sent>* out) {
+    auto d = DsrDatagram::Parse(p, wire::ChecksumMode::kIgnore);
+    if (!d) return;
+    for (const auto& o : d->header.options) {
+      if (const auto* e = std::get_if<wire::DsrRouteErrorRepr>(&o)) out->push_back({d->ip.dst, *e});
+    }
+  };
+  std::vector<Sent> from4, at0;
+  net.nodes[4].Get<Ipv4>().tx.Connect([&](const Packet& p, uint32_t) { errors_in(p, &from4); });
+  net.nodes[0].Get<Ipv4>().rx.Connect([&](const Packet& p, uint32_t) { errors_in(p, &at0); });
+  std::vector<std::pair<Ipv4Address, Ipv4Address>> relayed_by_1;
+  net.Dsr(1).route_error.Connect(
+      [&](Ipv4Address src, Ipv4Address lost) { relayed_by_1.emplace_back(src, lost); });
+  net.Flow(0, 3, 1, Seconds(1), MilliSeconds(1));
+  net.sim.RunUntil(Seconds(5));
+
+  EXPECT_EQ(net.Dsr(1).GetCounters().salvaged, 1u);
+  EXPECT_EQ(net.Dsr(4).GetCounters().link_failures, 1u);
+  EXPECT_EQ(net.Dsr(4).GetCounters().errors_originated, 1u);
+  ASSERT_EQ(from4.size(), 1u);
+  EXPECT_EQ(from4[0].ip_dst, net.Addr(0));  // the original source, not the salvager (1)
+  EXPECT_EQ(from4[0].rerr.error_destination, net.Addr(0));
+  EXPECT_EQ(from4[0].rerr.error_source, net.Addr(4));
+  EXPECT_EQ(from4[0].rerr.unreachable_node, net.Addr(3));
+  EXPECT_EQ(from4[0].rerr.salvage, 1);  // copied from the salvaged packet
+  // Node 1 relayed it; node 0 received both errors as their destination:
+  // node 1's about 1 -> 2 (Salvage 0) and node 4's about 4 -> 3.
+  EXPECT_NE(
+      std::find(relayed_by_1.begin(), relayed_by_1.end(), std::make_pair(net.Addr(4), net.Addr(3))),
+      relayed_by_1.end());
+  ASSERT_EQ(at0.size(), 2u);
+  EXPECT_EQ(at0[0].rerr.error_source, net.Addr(1));
+  EXPECT_EQ(at0[0].rerr.unreachable_node, net.Addr(2));
+  EXPECT_EQ(at0[0].rerr.salvage, 0);
+  EXPECT_EQ(at0[1].rerr, from4[0].rerr);
 }
 
 // Automatic route shortening (RFC 4728 §3.4.3, §8.4.3): node 0 uses the
