@@ -9,6 +9,7 @@
 #include "swarmnet/core/geometry/obstacle.h"
 #include "swarmnet/experiment/swarm-simulation.h"
 #include "swarmnet/swarm/swarm-controller.h"
+#include "swarmnet/wifi/device/wifi-net-device.h"
 
 namespace swarmnet {
 namespace {
@@ -59,23 +60,54 @@ TEST(SwarmController, VehicleNeverEntersAnObstacleAndGetsAround) {
 }
 
 TEST(SwarmController, ThreatWithinKillRadiusDestroysTheVehicle) {
+  // Vehicle 0 drives through a threat; vehicle 1 passes 4.8 m from it and
+  // lives. CBR flows both ways keep the radios busy, so the dead vehicle's
+  // radio would have frames to send and to receive if it were still on.
   SwarmScenario s = Lone({2, 20}, {38, 20});
-  s.weights.threat = 0;  // the vehicle ignores threats: it drives through one
+  s.vehicles.push_back({2, 30});
+  s.weights.threat = 0;  // the vehicles ignore threats: vehicle 0 drives through one
   s.threats = {{{20, 20}, 0.01, 0, 0, 0, 0, 0}};
+  s.flows = {{1, 1, 0, 256, 20e3, 0.5, -1}, {2, 0, 1, 256, 20e3, 0.5, -1}};
   SwarmSimulation sim(s);
-  bool radio_off_at_kill = false;
-  sim.Controller().destroyed.Connect([&](uint32_t) {
-    radio_off_at_kill = true;  // Destroy switches the PHY off before firing
+  auto& dev = dynamic_cast<WifiNetDevice&>(sim.Sim().GetNode(0).GetDevice(0));
+  bool killed = false;
+  WifiPhy::Counters at_kill{};
+  sim.Controller().destroyed.Connect([&](uint32_t v) {
+    ASSERT_EQ(v, 0u);
+    killed = true;
+    at_kill = dev.Phy().GetCounters();
+    // Destroy switches the radio off before it fires.
+    EXPECT_FALSE(dev.IsLinkUp());
+    EXPECT_EQ(dev.Phy().State(), WifiPhyState::kOff);
   });
+  size_t tx_after = 0, rx_after = 0;
+  dev.Phy().tx_begin.Connect([&](const Packet&, const WifiTxVector&) { tx_after += killed; });
+  dev.Phy().rx_begin.Connect([&](const Packet&, const RxInfo&) { rx_after += killed; });
   SwarmResult r = sim.Run();
   ASSERT_FALSE(r.vehicle_events.empty());
   EXPECT_EQ(r.vehicle_events[0].kind, "destroyed");
-  EXPECT_TRUE(radio_off_at_kill);
-  EXPECT_EQ(r.vehicles_alive, 0u);
+  EXPECT_EQ(r.vehicle_events[0].node, 0u);
+  ASSERT_TRUE(killed);
+  EXPECT_EQ(r.vehicles_alive, 1u);
+  // The radio worked while the vehicle lived...
+  EXPECT_GT(at_kill.tx, 0u);
+  EXPECT_GT(at_kill.rx_ok, 0u);
+  // ...and after the kill it neither sent nor received, although vehicle 1
+  // kept sending to it: those frames reached the antenna and were dropped.
+  const WifiPhy::Counters& end = dev.Phy().GetCounters();
+  EXPECT_EQ(tx_after, 0u);
+  EXPECT_EQ(rx_after, 0u);
+  EXPECT_EQ(end.tx, at_kill.tx);
+  EXPECT_EQ(end.rx_ok, at_kill.rx_ok);
+  EXPECT_GT(end.drop_off, at_kill.drop_off);
+  EXPECT_FALSE(dev.IsLinkUp());
+  EXPECT_EQ(dev.Phy().State(), WifiPhyState::kOff);
+  EXPECT_FALSE(dev.Send(Packet(64), Mac48Address::Broadcast(), 0x0800));
   // Killed at the first slot where it is within R_e of (20, 20), frozen after.
   const double t_kill = r.vehicle_events[0].t_s;
   std::vector<Vec2> after;
   for (const auto& p : r.trajectories) {
+    if (p.node != 0) continue;
     if (p.t_s < t_kill) {
       EXPECT_GE(std::hypot(p.x - 20, p.y - 20), s.kill_radius - 1e-9);
     } else {
