@@ -53,10 +53,10 @@ Time IdealExchange::ShareKnowledge() {
   return Time();
 }
 
-void IdealExchange::SendTargetUpdate(uint32_t vehicle, const Target&, uint32_t version,
+void IdealExchange::SendTargetUpdate(uint32_t vehicle, const Target& target, uint32_t version,
                                      Time issued) {
   if (server_ != nullptr && Decodes(*server_, *devices_.at(vehicle), KnowledgeFrameBytes(1))) {
-    host_->LearnTarget(vehicle, version, issued);
+    host_->LearnTarget(vehicle, target, version, issued);
   }
 }
 

@@ -191,10 +191,10 @@ void SwarmController::Decide() {
   }
 }
 
-void SwarmController::LearnTarget(uint32_t v, uint32_t version, Time issued) {
+void SwarmController::LearnTarget(uint32_t v, const Target& target, uint32_t version, Time issued) {
   Agent& a = *agents_.at(v);
   if (a.kb.target_version() >= version) return;
-  a.kb.SetTarget(world_.target(), version, issued);
+  a.kb.SetTarget(target, version, issued);
   target_updated(a.id, version);
   a.stepper.Reset();
 }

@@ -4,12 +4,19 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "swarmnet/core/geometry/obstacle.h"
+#include "swarmnet/core/mobility-model.h"
+#include "swarmnet/core/node-container.h"
 #include "swarmnet/experiment/swarm-simulation.h"
+#include "swarmnet/mobility/controlled-mobility.h"
+#include "swarmnet/mobility/mobility-helper.h"
 #include "swarmnet/swarm/swarm-controller.h"
 #include "swarmnet/wifi/device/wifi-net-device.h"
+#include "swarmnet/wifi/helper/wifi-helper.h"
 
 namespace swarmnet {
 namespace {
@@ -183,6 +190,132 @@ TEST(SwarmController, TargetUpdateReachesEveryVehicle) {
   for (uint32_t k = 0; k < 4; ++k) {
     EXPECT_EQ(sim.Controller().Knowledge(k).target_version(), 2u);
   }
+}
+
+// Two target changes close together, and a vehicle that learns them late:
+// each update must leave its own target in the vehicle's knowledge, not the
+// world's latest one. The vehicle starts 380 m from the server (out of
+// range of a control frame, about 200 m here) and drives towards it at
+// 10 m/s; the target changes at 2 s and 2.5 s. When the vehicle comes into
+// range the server's next tick delivers both pending updates, first then
+// second.
+TEST(SwarmController, LateVehicleStoresEachPendingUpdatesOwnTarget) {
+  SwarmScenario s;
+  s.area = Rect{{0, 0}, {400, 20}};
+  s.vehicles = {{390, 10}};
+  s.server = {10, 10};
+  s.target = {{15, 10}, 0.5};  // version 1: near the server, so the vehicle heads there
+  const Target t1 = Target::Disc({20, 15}, 1), t2 = Target::Disc({30, 5}, 2);
+  s.target_changes = {{2, {t1.center, t1.radius}, {0}}, {2.5, {t2.center, t2.radius}, {0}}};
+  s.step.max_speed = 10;
+  s.stop_when_done = false;
+  s.duration = 40;
+  SwarmSimulation sim(s);
+  struct Learnt {
+    uint32_t version;
+    double t;
+    Target known;
+  };
+  std::vector<Learnt> learnt;
+  SwarmController& c = sim.Controller();
+  c.target_updated.Connect([&](uint32_t v, uint32_t version) {
+    learnt.push_back({version, sim.Sim().Now().Seconds(), *c.Knowledge(v).target()});
+  });
+  sim.Run();
+  ASSERT_EQ(learnt.size(), 2u);
+  EXPECT_GT(learnt[0].t, 2.5);  // after both changes: late
+  EXPECT_EQ(learnt[0].version, 2u);
+  EXPECT_EQ(learnt[0].known.center, t1.center);  // the first update's target...
+  EXPECT_EQ(learnt[0].known.radius, t1.radius);
+  EXPECT_EQ(learnt[1].version, 3u);
+  EXPECT_EQ(learnt[1].known.center, t2.center);  // ...then the second's
+  EXPECT_EQ(learnt[1].known.radius, t2.radius);
+  EXPECT_EQ(c.Knowledge(0).target_version(), 3u);
+}
+
+// The same rule with the delivery in the test's hands: an exchange that
+// only records what the server sends and hands it over when told.
+class ManualExchange final : public KnowledgeExchange {
+ public:
+  struct Update {
+    uint32_t vehicle;
+    Target target;
+    uint32_t version;
+    Time issued;
+  };
+  void Attach(Simulation&, ExchangeHost& host, Time) override { host_ = &host; }
+  void AddVehicle(uint32_t, Node&, NetDevice&) override {}
+  void SetServer(Node&, NetDevice&) override {}
+  Time ShareKnowledge() override { return Time(); }
+  void SendTargetUpdate(uint32_t vehicle, const Target& target, uint32_t version,
+                        Time issued) override {
+    sent.push_back({vehicle, target, version, issued});
+  }
+  int TargetUpdateRepeats() const override { return 1; }
+  void Deliver(const Update& u) { host_->LearnTarget(u.vehicle, u.target, u.version, u.issued); }
+
+  std::vector<Update> sent;
+
+ private:
+  ExchangeHost* host_ = nullptr;
+};
+
+TEST(SwarmController, TargetUpdateDeliveredLateKeepsItsOwnTarget) {
+  Simulation sim;
+  NodeContainer nodes = NodeContainer::Create(sim, 2);  // vehicle 0, server
+  auto& mobility = InstallMobility(
+      nodes[0], std::make_unique<ControlledMobility>(sim, ControlledMobilityOptions{{5, 5}, 1}));
+  nodes[1].Install<MobilityModel>(std::make_unique<ConstantPositionMobility>(Vec2{1, 1}));
+  WifiChannelHelper channel;
+  std::vector<WifiNetDevice*> devices = WifiHelper{}.Install(channel.Create(sim), nodes);
+  World world;
+  world.SetTarget(Target::Disc({35, 35}, 1));  // version 1
+  SwarmControllerConfig config;
+  config.stop_when_done = false;
+  config.time_limit = Seconds(10);
+  auto owned = std::make_unique<ManualExchange>();
+  ManualExchange& exchange = *owned;
+  SwarmController c(sim, world, config, std::move(owned));
+  c.AddVehicle(nodes[0], mobility, *devices[0]);
+  c.SetServer(nodes[1], *devices[1]);
+  const Target t1 = Target::Disc({30, 10}, 1), t2 = Target::Disc({10, 30}, 2);
+  c.ScheduleTargetChange(Seconds(2), t1, {0});                      // version 2
+  c.ScheduleTargetChange(Seconds(2) + MilliSeconds(200), t2, {0});  // version 3
+  c.Start();
+  std::vector<std::pair<uint32_t, Target>> known;  // (version, target) the vehicle holds
+  auto look = [&] {
+    known.emplace_back(c.Knowledge(0).target_version(), *c.Knowledge(0).target());
+  };
+  // The first update arrives at 3 s, when the world's target is already t2;
+  // the second at 4 s; the first once more at 5 s (stale: ignored).
+  sim.ScheduleAt(Seconds(3), [&] {
+    ASSERT_EQ(exchange.sent.size(), 2u);
+    exchange.Deliver(exchange.sent[0]);
+    look();
+  });
+  sim.ScheduleAt(MilliSeconds(3500), look);
+  sim.ScheduleAt(Seconds(4), [&] {
+    exchange.Deliver(exchange.sent[1]);
+    look();
+  });
+  sim.ScheduleAt(Seconds(5), [&] {
+    exchange.Deliver(exchange.sent[0]);
+    look();
+  });
+  sim.RunUntil(Seconds(6));
+  ASSERT_EQ(exchange.sent.size(), 2u);
+  EXPECT_EQ(exchange.sent[0].version, 2u);
+  EXPECT_EQ(exchange.sent[0].target.center, t1.center);
+  EXPECT_EQ(exchange.sent[1].version, 3u);
+  ASSERT_EQ(known.size(), 4u);
+  const std::vector<std::pair<uint32_t, Vec2>> expected = {
+      {2, t1.center}, {2, t1.center}, {3, t2.center}, {3, t2.center}};
+  for (size_t i = 0; i < known.size(); ++i) {
+    EXPECT_EQ(known[i].first, expected[i].first) << i;
+    EXPECT_EQ(known[i].second.center, expected[i].second) << i;
+  }
+  EXPECT_EQ(known[1].second.radius, t1.radius);
+  EXPECT_EQ(known[3].second.radius, t2.radius);
 }
 
 TEST(SwarmController, InbandKnowledgeArrivesOnlyInReceivedPackets) {

@@ -44,9 +44,11 @@ class ExchangeHost {
   // `vehicle` received `items` from another node: merge by freshness, count,
   // fire knowledge_learned (and target_updated if the target changed).
   virtual void Learn(uint32_t vehicle, std::span<const KnowledgeItem> items) = 0;
-  // The command center's target update `version` (issued at `issued`)
-  // reached `vehicle`.
-  virtual void LearnTarget(uint32_t vehicle, uint32_t version, Time issued) = 0;
+  // The command center's target update `version` (issued at `issued`),
+  // which names `target`, reached `vehicle`. The update's own target, not
+  // the world's current one: another change may have happened since.
+  virtual void LearnTarget(uint32_t vehicle, const Target& target, uint32_t version,
+                           Time issued) = 0;
 
  protected:
   ~ExchangeHost() = default;

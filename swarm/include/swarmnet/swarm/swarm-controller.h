@@ -115,7 +115,7 @@ class SwarmController : public SimObject, private ExchangeHost {
   // ExchangeHost
   RandomStream& Rng(uint32_t vehicle) override;
   void Learn(uint32_t vehicle, std::span<const KnowledgeItem> items) override;
-  void LearnTarget(uint32_t vehicle, uint32_t version, Time issued) override;
+  void LearnTarget(uint32_t vehicle, const Target& target, uint32_t version, Time issued) override;
 
   Simulation& sim_;
   World& world_;
