@@ -3,14 +3,20 @@
 // each flow's throughput per snapshot; for a sweep a metric against a
 // parameter, mean with a 95% Student-t confidence interval. This file writes
 // the data files and the gnuplot script next to the images (so a figure can
-// be restyled by editing the script) and runs gnuplot on it.
+// be restyled by editing the script) and runs gnuplot on it, without a
+// shell: the script's path is gnuplot's one argument, whatever it contains.
 #include "plot-command.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
 #include <boost/math/distributions/students_t.hpp>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -24,6 +30,8 @@
 
 #include "swarmnet/experiment/results/results-db.h"
 #include "swarmnet/experiment/version.h"
+
+extern char** environ;
 
 namespace swarmnet::cli {
 namespace {
@@ -56,22 +64,50 @@ std::vector<std::pair<double, double>> ParseWktPolygon(const std::string& wkt) {
   return out;
 }
 
-// Runs gnuplot on `script`; throws if it fails.
-void RunGnuplot(const fs::path& script) {
-  const std::string cmd = "gnuplot '" + script.string() + "'";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    throw std::runtime_error("gnuplot failed on " + script.string() + " (exit status " +
-                             std::to_string(rc) + "); is gnuplot installed (Debian: gnuplot-nox)?");
+// `text` as a gnuplot single-quoted string: inside one, a quote is doubled
+// and nothing else is special.
+std::string GnuplotQuoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) {
+    out += c;
+    if (c == '\'') out += '\'';
   }
+  return out + "'";
+}
+
+// Runs gnuplot (found on PATH) on `script` as its only argument, with no
+// shell in between; throws if gnuplot cannot be started or does not exit 0.
+void RunGnuplot(const fs::path& script) {
+  const std::string path = script.string();
+  const std::string hint = "; is gnuplot installed (Debian: gnuplot-nox)?";
+  std::string program = "gnuplot";
+  std::vector<char*> argv = {program.data(), const_cast<char*>(path.c_str()), nullptr};
+  pid_t pid = 0;
+  const int err = posix_spawnp(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ);
+  if (err != 0) {
+    throw std::runtime_error("gnuplot failed on " + path +
+                             " (cannot start it: " + std::strerror(err) + ")" + hint);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      throw std::runtime_error("gnuplot on " + path + ": waitpid: " + std::strerror(errno));
+    }
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  const std::string how = WIFEXITED(status)
+                              ? "exit status " + std::to_string(WEXITSTATUS(status))
+                              : "killed by signal " + std::to_string(WTERMSIG(status));
+  throw std::runtime_error("gnuplot failed on " + path + " (" + how + ")" + hint);
 }
 
 // Both formats from one script body: `body` plots to whatever terminal is set.
 std::string BothTerminals(const fs::path& stem, const std::string& size_svg,
                           const std::string& size_png, const std::string& body) {
-  return "set terminal svg size " + size_svg + " dynamic enhanced font 'Sans,12'\nset output '" +
-         stem.string() + ".svg'\n" + body + "set terminal pngcairo size " + size_png +
-         " enhanced font 'Sans,11'\nset output '" + stem.string() + ".png'\nreplot\nset output\n";
+  return "set terminal svg size " + size_svg + " dynamic enhanced font 'Sans,12'\nset output " +
+         GnuplotQuoted(stem.string() + ".svg") + "\n" + body + "set terminal pngcairo size " +
+         size_png + " enhanced font 'Sans,11'\nset output " +
+         GnuplotQuoted(stem.string() + ".png") + "\nreplot\nset output\n";
 }
 
 void PlotRun(const RunRecord& r, int64_t run_id, const fs::path& dir) {
@@ -162,7 +198,7 @@ void PlotRun(const RunRecord& r, int64_t run_id, const fs::path& dir) {
   plot += "\n";
   {
     std::ofstream gp(dir / "trajectories.gp");
-    gp << "cd '" << dir.string() << "'\n"
+    gp << "cd " << GnuplotQuoted(dir.string()) << "\n"
        << BothTerminals(dir / "trajectories", "800,640", "1000,800", body + plot);
   }
   RunGnuplot(dir / "trajectories.gp");
@@ -201,7 +237,7 @@ void PlotRun(const RunRecord& r, int64_t run_id, const fs::path& dir) {
   tplot += "\n";
   {
     std::ofstream gp(dir / "throughput.gp");
-    gp << "cd '" << dir.string() << "'\n"
+    gp << "cd " << GnuplotQuoted(dir.string()) << "\n"
        << BothTerminals(dir / "throughput", "800,480", "1000,600", tbody + tplot);
   }
   RunGnuplot(dir / "throughput.gp");
@@ -323,14 +359,14 @@ void PlotSweep(results::ResultsDb& db, const std::string& sweep, const std::stri
                      "' noenhanced\nset ylabel '" + metric +
                      "' noenhanced\nset grid\n"
                      "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";
+  const std::string dat = GnuplotQuoted(stem + ".dat");
   std::string plot =
-      numeric ? "plot '" + stem + ".dat' using 1:3:4 with yerrorbars pt 7 lw 1.5 lc 1 notitle, '" +
-                    stem + ".dat' using 1:3 with lines lw 1.5 lc 1 notitle\n"
-              : "plot '" + stem +
-                    ".dat' using 2:3:4:xtic(1) with yerrorbars pt 7 lw 1.5 lc 1 notitle\n";
+      numeric ? "plot " + dat + " using 1:3:4 with yerrorbars pt 7 lw 1.5 lc 1 notitle, " + dat +
+                    " using 1:3 with lines lw 1.5 lc 1 notitle\n"
+              : "plot " + dat + " using 2:3:4:xtic(1) with yerrorbars pt 7 lw 1.5 lc 1 notitle\n";
   {
     std::ofstream gp(dir / (stem + ".gp"));
-    gp << "cd '" << dir.string() << "'\n"
+    gp << "cd " << GnuplotQuoted(dir.string()) << "\n"
        << BothTerminals(dir / stem, "800,480", "1000,600", body + plot);
   }
   RunGnuplot(dir / (stem + ".gp"));

@@ -9,7 +9,10 @@
 #  3. `scenarios --show` output parses back to the same scenario;
 #  4. `plot` writes non-empty SVG and PNG files (file(1) says PNG) for a run
 #     and for a sweep, and the sweep's 95% interval equals mean +- t s/sqrt(n)
-#     recomputed here from the database with the tabulated t_{0.975,2}.
+#     recomputed here from the database with the tabulated t_{0.975,2}; it
+#     plots into a folder named with a space, quotes and a dollar sign, hands
+#     gnuplot the script path as its one argument (no shell), and explains a
+#     gnuplot that fails or is missing.
 # Exit 0 pass, 1 fail, 77 skipped (sqlite3, gnuplot or file missing).
 set -u
 SWARMNET=${1:?usage: swarmnet-commands.sh SWARMNET SCENARIOS_DIR}
@@ -107,4 +110,32 @@ WANT=$(q s.db "SELECT f.rx_packets * 1.0 / f.tx_packets FROM runs r JOIN flows f
 GOT=$(awk '$1 == "2" { printf "%.9g %.9g\n", $3, $4 }' $P.dat)
 [ "$WANT" = "$GOT" ] || fail "95% interval: plot has '$GOT', recomputed '$WANT'"
 echo "ok: plots (sweep mean and half-width $GOT)"
+# An output folder with a space, quotes and a dollar sign in its name: gnuplot
+# runs without a shell (the script path is its one argument) and the scripts
+# quote the folder the way gnuplot reads it.
+ODD="$TMP/odd plots/it's \"q\" \$HOME"
+"$SWARMNET" plot r.db --out "$ODD" >plot.txt 2>&1 || fail "plot into '$ODD': $(cat plot.txt)"
+for f in trajectories throughput; do
+  grep -q "<svg" "$ODD/$f.svg" || fail "$ODD/$f.svg is not SVG"
+  file "$ODD/$f.png" | grep -q "PNG image data" || fail "$ODD/$f.png is not a PNG"
+done
+# What gnuplot is given, seen by a stand-in on PATH: one argument, the path as is.
+mkdir fakebin
+printf '#!/bin/sh\nprintf "%%s\\n" "$#" "$@" >>"%s/gnuplot-args.txt"\nexit ${FAKE_GNUPLOT_RC:-0}\n' "$TMP" >fakebin/gnuplot
+chmod +x fakebin/gnuplot
+PATH="$TMP/fakebin:$PATH" "$SWARMNET" plot r.db --out "$ODD" >plot.txt 2>&1 || fail "plot with the stand-in: $(cat plot.txt)"
+printf '1\n%s\n1\n%s\n' "$ODD/trajectories.gp" "$ODD/throughput.gp" >want-args.txt
+cmp -s want-args.txt gnuplot-args.txt || fail "gnuplot's arguments: $(cat gnuplot-args.txt)"
+# gnuplot failing, and missing: exit 1 with the reason and the hint.
+FAKE_GNUPLOT_RC=3 PATH="$TMP/fakebin:$PATH" "$SWARMNET" plot r.db --out "$ODD" >plot.txt 2>&1
+rc=$?
+[ $rc = 1 ] || fail "failing gnuplot: exit $rc"
+grep -qF "gnuplot failed on $ODD/trajectories.gp (exit status 3); is gnuplot installed" plot.txt ||
+  fail "failing gnuplot: $(cat plot.txt)"
+PATH=/nonexistent "$SWARMNET" plot r.db --out "$ODD" >plot.txt 2>&1
+rc=$?
+[ $rc = 1 ] || fail "missing gnuplot: exit $rc"
+grep -qF "gnuplot failed on $ODD/trajectories.gp (cannot start it: No such file or directory); is gnuplot installed" plot.txt ||
+  fail "missing gnuplot: $(cat plot.txt)"
+echo "ok: plot paths with a space and quotes; gnuplot gets one argument; failures explained"
 echo "swarmnet-commands: PASS"
