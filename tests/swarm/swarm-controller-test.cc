@@ -4,11 +4,19 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "swarmnet/core/geometry/obstacle.h"
+#include "swarmnet/core/mobility-model.h"
+#include "swarmnet/core/node-container.h"
 #include "swarmnet/experiment/swarm-simulation.h"
+#include "swarmnet/mobility/controlled-mobility.h"
+#include "swarmnet/mobility/mobility-helper.h"
 #include "swarmnet/swarm/swarm-controller.h"
+#include "swarmnet/wifi/device/wifi-net-device.h"
+#include "swarmnet/wifi/helper/wifi-helper.h"
 
 namespace swarmnet {
 namespace {
@@ -59,23 +67,54 @@ TEST(SwarmController, VehicleNeverEntersAnObstacleAndGetsAround) {
 }
 
 TEST(SwarmController, ThreatWithinKillRadiusDestroysTheVehicle) {
+  // Vehicle 0 drives through a threat; vehicle 1 passes 4.8 m from it and
+  // lives. CBR flows both ways keep the radios busy, so the dead vehicle's
+  // radio would have frames to send and to receive if it were still on.
   SwarmScenario s = Lone({2, 20}, {38, 20});
-  s.weights.threat = 0;  // the vehicle ignores threats: it drives through one
+  s.vehicles.push_back({2, 30});
+  s.weights.threat = 0;  // the vehicles ignore threats: vehicle 0 drives through one
   s.threats = {{{20, 20}, 0.01, 0, 0, 0, 0, 0}};
+  s.flows = {{1, 1, 0, 256, 20e3, 0.5, -1}, {2, 0, 1, 256, 20e3, 0.5, -1}};
   SwarmSimulation sim(s);
-  bool radio_off_at_kill = false;
-  sim.Controller().destroyed.Connect([&](uint32_t) {
-    radio_off_at_kill = true;  // Destroy switches the PHY off before firing
+  auto& dev = dynamic_cast<WifiNetDevice&>(sim.Sim().GetNode(0).GetDevice(0));
+  bool killed = false;
+  WifiPhy::Counters at_kill{};
+  sim.Controller().destroyed.Connect([&](uint32_t v) {
+    ASSERT_EQ(v, 0u);
+    killed = true;
+    at_kill = dev.Phy().GetCounters();
+    // Destroy switches the radio off before it fires.
+    EXPECT_FALSE(dev.IsLinkUp());
+    EXPECT_EQ(dev.Phy().State(), WifiPhyState::kOff);
   });
+  size_t tx_after = 0, rx_after = 0;
+  dev.Phy().tx_begin.Connect([&](const Packet&, const WifiTxVector&) { tx_after += killed; });
+  dev.Phy().rx_begin.Connect([&](const Packet&, const RxInfo&) { rx_after += killed; });
   SwarmResult r = sim.Run();
   ASSERT_FALSE(r.vehicle_events.empty());
   EXPECT_EQ(r.vehicle_events[0].kind, "destroyed");
-  EXPECT_TRUE(radio_off_at_kill);
-  EXPECT_EQ(r.vehicles_alive, 0u);
+  EXPECT_EQ(r.vehicle_events[0].node, 0u);
+  ASSERT_TRUE(killed);
+  EXPECT_EQ(r.vehicles_alive, 1u);
+  // The radio worked while the vehicle lived...
+  EXPECT_GT(at_kill.tx, 0u);
+  EXPECT_GT(at_kill.rx_ok, 0u);
+  // ...and after the kill it neither sent nor received, although vehicle 1
+  // kept sending to it: those frames reached the antenna and were dropped.
+  const WifiPhy::Counters& end = dev.Phy().GetCounters();
+  EXPECT_EQ(tx_after, 0u);
+  EXPECT_EQ(rx_after, 0u);
+  EXPECT_EQ(end.tx, at_kill.tx);
+  EXPECT_EQ(end.rx_ok, at_kill.rx_ok);
+  EXPECT_GT(end.drop_off, at_kill.drop_off);
+  EXPECT_FALSE(dev.IsLinkUp());
+  EXPECT_EQ(dev.Phy().State(), WifiPhyState::kOff);
+  EXPECT_FALSE(dev.Send(Packet(64), Mac48Address::Broadcast(), 0x0800));
   // Killed at the first slot where it is within R_e of (20, 20), frozen after.
   const double t_kill = r.vehicle_events[0].t_s;
   std::vector<Vec2> after;
   for (const auto& p : r.trajectories) {
+    if (p.node != 0) continue;
     if (p.t_s < t_kill) {
       EXPECT_GE(std::hypot(p.x - 20, p.y - 20), s.kill_radius - 1e-9);
     } else {
@@ -151,6 +190,132 @@ TEST(SwarmController, TargetUpdateReachesEveryVehicle) {
   for (uint32_t k = 0; k < 4; ++k) {
     EXPECT_EQ(sim.Controller().Knowledge(k).TargetVersion(), 2u);
   }
+}
+
+// Two target changes close together, and a vehicle that learns them late:
+// each update must leave its own target in the vehicle's knowledge, not the
+// world's latest one. The vehicle starts 380 m from the server (out of
+// range of a control frame, about 200 m here) and drives towards it at
+// 10 m/s; the target changes at 2 s and 2.5 s. When the vehicle comes into
+// range the server's next tick delivers both pending updates, first then
+// second.
+TEST(SwarmController, LateVehicleStoresEachPendingUpdatesOwnTarget) {
+  SwarmScenario s;
+  s.area = Rect{{0, 0}, {400, 20}};
+  s.vehicles = {{390, 10}};
+  s.server = {10, 10};
+  s.target = {{15, 10}, 0.5};  // version 1: near the server, so the vehicle heads there
+  const Target t1 = Target::Disc({20, 15}, 1), t2 = Target::Disc({30, 5}, 2);
+  s.target_changes = {{2, {t1.center, t1.radius}, {0}}, {2.5, {t2.center, t2.radius}, {0}}};
+  s.step.max_speed = 10;
+  s.stop_when_done = false;
+  s.duration = 40;
+  SwarmSimulation sim(s);
+  struct Learnt {
+    uint32_t version;
+    double t;
+    Target known;
+  };
+  std::vector<Learnt> learnt;
+  SwarmController& c = sim.Controller();
+  c.target_updated.Connect([&](uint32_t v, uint32_t version) {
+    learnt.push_back({version, sim.Sim().Now().Seconds(), *c.Knowledge(v).target()});
+  });
+  sim.Run();
+  ASSERT_EQ(learnt.size(), 2u);
+  EXPECT_GT(learnt[0].t, 2.5);  // after both changes: late
+  EXPECT_EQ(learnt[0].version, 2u);
+  EXPECT_EQ(learnt[0].known.center, t1.center);  // the first update's target...
+  EXPECT_EQ(learnt[0].known.radius, t1.radius);
+  EXPECT_EQ(learnt[1].version, 3u);
+  EXPECT_EQ(learnt[1].known.center, t2.center);  // ...then the second's
+  EXPECT_EQ(learnt[1].known.radius, t2.radius);
+  EXPECT_EQ(c.Knowledge(0).target_version(), 3u);
+}
+
+// The same rule with the delivery in the test's hands: an exchange that
+// only records what the server sends and hands it over when told.
+class ManualExchange final : public KnowledgeExchange {
+ public:
+  struct Update {
+    uint32_t vehicle;
+    Target target;
+    uint32_t version;
+    Time issued;
+  };
+  void Attach(Simulation&, ExchangeHost& host, Time) override { host_ = &host; }
+  void AddVehicle(uint32_t, Node&, NetDevice&) override {}
+  void SetServer(Node&, NetDevice&) override {}
+  Time ShareKnowledge() override { return Time(); }
+  void SendTargetUpdate(uint32_t vehicle, const Target& target, uint32_t version,
+                        Time issued) override {
+    sent.push_back({vehicle, target, version, issued});
+  }
+  int TargetUpdateRepeats() const override { return 1; }
+  void Deliver(const Update& u) { host_->LearnTarget(u.vehicle, u.target, u.version, u.issued); }
+
+  std::vector<Update> sent;
+
+ private:
+  ExchangeHost* host_ = nullptr;
+};
+
+TEST(SwarmController, TargetUpdateDeliveredLateKeepsItsOwnTarget) {
+  Simulation sim;
+  NodeContainer nodes = NodeContainer::Create(sim, 2);  // vehicle 0, server
+  auto& mobility = InstallMobility(
+      nodes[0], std::make_unique<ControlledMobility>(sim, ControlledMobilityOptions{{5, 5}, 1}));
+  nodes[1].Install<MobilityModel>(std::make_unique<ConstantPositionMobility>(Vec2{1, 1}));
+  WifiChannelHelper channel;
+  std::vector<WifiNetDevice*> devices = WifiHelper{}.Install(channel.Create(sim), nodes);
+  World world;
+  world.SetTarget(Target::Disc({35, 35}, 1));  // version 1
+  SwarmControllerConfig config;
+  config.stop_when_done = false;
+  config.time_limit = Seconds(10);
+  auto owned = std::make_unique<ManualExchange>();
+  ManualExchange& exchange = *owned;
+  SwarmController c(sim, world, config, std::move(owned));
+  c.AddVehicle(nodes[0], mobility, *devices[0]);
+  c.SetServer(nodes[1], *devices[1]);
+  const Target t1 = Target::Disc({30, 10}, 1), t2 = Target::Disc({10, 30}, 2);
+  c.ScheduleTargetChange(Seconds(2), t1, {0});                      // version 2
+  c.ScheduleTargetChange(Seconds(2) + MilliSeconds(200), t2, {0});  // version 3
+  c.Start();
+  std::vector<std::pair<uint32_t, Target>> known;  // (version, target) the vehicle holds
+  auto look = [&] {
+    known.emplace_back(c.Knowledge(0).target_version(), *c.Knowledge(0).target());
+  };
+  // The first update arrives at 3 s, when the world's target is already t2;
+  // the second at 4 s; the first once more at 5 s (stale: ignored).
+  sim.ScheduleAt(Seconds(3), [&] {
+    ASSERT_EQ(exchange.sent.size(), 2u);
+    exchange.Deliver(exchange.sent[0]);
+    look();
+  });
+  sim.ScheduleAt(MilliSeconds(3500), look);
+  sim.ScheduleAt(Seconds(4), [&] {
+    exchange.Deliver(exchange.sent[1]);
+    look();
+  });
+  sim.ScheduleAt(Seconds(5), [&] {
+    exchange.Deliver(exchange.sent[0]);
+    look();
+  });
+  sim.RunUntil(Seconds(6));
+  ASSERT_EQ(exchange.sent.size(), 2u);
+  EXPECT_EQ(exchange.sent[0].version, 2u);
+  EXPECT_EQ(exchange.sent[0].target.center, t1.center);
+  EXPECT_EQ(exchange.sent[1].version, 3u);
+  ASSERT_EQ(known.size(), 4u);
+  const std::vector<std::pair<uint32_t, Vec2>> expected = {
+      {2, t1.center}, {2, t1.center}, {3, t2.center}, {3, t2.center}};
+  for (size_t i = 0; i < known.size(); ++i) {
+    EXPECT_EQ(known[i].first, expected[i].first) << i;
+    EXPECT_EQ(known[i].second.center, expected[i].second) << i;
+  }
+  EXPECT_EQ(known[1].second.radius, t1.radius);
+  EXPECT_EQ(known[3].second.radius, t2.radius);
 }
 
 TEST(SwarmController, InbandKnowledgeArrivesOnlyInReceivedPackets) {
