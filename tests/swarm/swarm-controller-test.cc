@@ -219,7 +219,7 @@ TEST(SwarmController, LateVehicleStoresEachPendingUpdatesOwnTarget) {
   std::vector<Learnt> learnt;
   SwarmController& c = sim.Controller();
   c.target_updated.Connect([&](uint32_t v, uint32_t version) {
-    learnt.push_back({version, sim.Sim().Now().Seconds(), *c.Knowledge(v).target()});
+    learnt.push_back({version, sim.Sim().Now().Seconds(), *c.Knowledge(v).GetTarget()});
   });
   sim.Run();
   ASSERT_EQ(learnt.size(), 2u);
@@ -230,7 +230,7 @@ TEST(SwarmController, LateVehicleStoresEachPendingUpdatesOwnTarget) {
   EXPECT_EQ(learnt[1].version, 3u);
   EXPECT_EQ(learnt[1].known.center, t2.center);  // ...then the second's
   EXPECT_EQ(learnt[1].known.radius, t2.radius);
-  EXPECT_EQ(c.Knowledge(0).target_version(), 3u);
+  EXPECT_EQ(c.Knowledge(0).TargetVersion(), 3u);
 }
 
 // The same rule with the delivery in the test's hands: an exchange that
@@ -284,7 +284,7 @@ TEST(SwarmController, TargetUpdateDeliveredLateKeepsItsOwnTarget) {
   c.Start();
   std::vector<std::pair<uint32_t, Target>> known;  // (version, target) the vehicle holds
   auto look = [&] {
-    known.emplace_back(c.Knowledge(0).target_version(), *c.Knowledge(0).target());
+    known.emplace_back(c.Knowledge(0).TargetVersion(), *c.Knowledge(0).GetTarget());
   };
   // The first update arrives at 3 s, when the world's target is already t2;
   // the second at 4 s; the first once more at 5 s (stale: ignored).
