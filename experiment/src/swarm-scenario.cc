@@ -1,10 +1,14 @@
 #include "swarmnet/experiment/swarm-scenario.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include "swarmnet/control/gradient-step.h"
+#include "swarmnet/control/potential-field.h"
 #include "swarmnet/core/geometry/obstacle.h"
+#include "swarmnet/wifi/phy/wifi-mode.h"
 
 namespace swarmnet {
 
@@ -25,6 +29,29 @@ bool Inside(const Rect& r, Vec2 p) {
   return p.x >= r.min.x && p.x <= r.max.x && p.y >= r.min.y && p.y <= r.max.y;
 }
 std::string Str(Vec2 p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; }
+
+// The controller's models refuse what they cannot work with in their
+// constructors; asking them here, under the scenario key the values came
+// from, keeps each rule in one place and turns it into an input error before
+// anything is built.
+template <class Build>
+void ModelAccepts(const std::string& field, Build build) {
+  try {
+    build();
+  } catch (const std::invalid_argument& e) {
+    Bad(field, e.what());
+  }
+}
+
+void RateOfStandard(double mbps, WifiStandard standard, const std::string& field) {
+  if (FindMode(standard, mbps) == nullptr) {
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%g", mbps);
+    Bad(field, std::string(rate) + " Mbit/s is not a rate of " +
+                   std::string(StandardName(standard)) +
+                   "; allowed: " + AllowedRatesText(standard));
+  }
+}
 
 }  // namespace
 
@@ -84,6 +111,21 @@ void SwarmScenario::Validate() const {
     }
   }
   if (!Inside(area, server)) Bad("world.server", Str(server) + " is outside the area");
+  // Nothing the vehicles must reach or the server stands on may lie inside an
+  // obstacle: the controller never enters one.
+  auto outside_obstacles = [&](Vec2 p, const std::string& f) {
+    for (size_t k = 0; k < obs.size(); ++k) {
+      if (obs[k].Contains(p)) {
+        Bad(f, Str(p) + " is inside world.obstacles[" + std::to_string(k) + "]");
+      }
+    }
+  };
+  outside_obstacles(server, "world.server");
+  outside_obstacles(target.center, "target.center");
+  for (size_t i = 0; i < target_changes.size(); ++i) {
+    outside_obstacles(target_changes[i].target.center,
+                      "target.changes[" + std::to_string(i) + "].target.center");
+  }
   if (algorithm != 1 && algorithm != 2) Bad("controller.algorithm", "must be 1 or 2");
   Positive(step.gain, "controller.step.gain");
   Positive(step.max_speed, "controller.step.max_speed");
@@ -99,6 +141,28 @@ void SwarmScenario::Validate() const {
   }
   Positive(data_rate_mbps, "radio.data_rate_mbps");
   Positive(control_rate_mbps, "radio.control_rate_mbps");
+  RateOfStandard(data_rate_mbps, standard, "radio.data_rate_mbps");
+  RateOfStandard(control_rate_mbps, standard, "radio.control_rate_mbps");
+  ModelAccepts("controller.weights", [&] { (void)PotentialField(weights, PotentialTerms{}); });
+  ModelAccepts("controller.terms.neighbour", [&] {
+    PotentialTerms t;
+    t.neighbour = terms.neighbour;
+    (void)PotentialField(PotentialWeights{}, t);
+  });
+  ModelAccepts("controller.terms.obstacle", [&] {
+    PotentialTerms t;
+    t.obstacle = terms.obstacle;
+    (void)PotentialField(PotentialWeights{}, t);
+  });
+  ModelAccepts("controller.terms.threat", [&] {
+    PotentialTerms t;
+    t.threat = terms.threat;
+    (void)PotentialField(PotentialWeights{}, t);
+  });
+  StepConfig st = step;
+  st.slot = Seconds(snapshot);
+  ModelAccepts("controller.step", [&] { (void)GradientStepper(st, EscapeConfig{}); });
+  ModelAccepts("controller.escape", [&] { (void)GradientStepper(st, escape); });
   NonNegative(log_distance_exponent, "radio.log_distance_exponent");
   NonNegative(shadowing_sigma_db, "radio.shadowing_sigma_db");
   try {

@@ -27,6 +27,8 @@ std::string ErrorOf(const std::string& toml, const std::vector<std::string>& set
 
 // A valid small scenario to break one key at a time.
 const char* kBase = R"(name = "small"
+[world]
+server = [2, 38]
 [world.area]
 min = [0, 0]
 max = [40, 40]
@@ -128,23 +130,25 @@ TEST(ScenarioFile, SetOverridesScalarsListItemsAndWholeLists) {
 
 TEST(ScenarioFile, UnknownKeyNamesFileLineKeyAndAllowed) {
   const std::string e = ErrorOf(std::string(kBase) + "[radio]\ndata_rate = 2\n");
-  EXPECT_NE(e.find("t.toml:18: radio.data_rate: unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:20: radio.data_rate: unknown key"), std::string::npos) << e;
   EXPECT_NE(e.find("data_rate_mbps"), std::string::npos) << e;
   const std::string top = ErrorOf(std::string("colour = 1\n") + kBase);
   EXPECT_NE(top.find("t.toml:1: colour: unknown key"), std::string::npos) << top;
   const std::string item = ErrorOf(std::string(kBase) + "rate = 3\n");  // inside [[flows]]
-  EXPECT_NE(item.find("t.toml:17: flows.0.rate: unknown key; allowed here: id, src"),
+  EXPECT_NE(item.find("t.toml:19: flows.0.rate: unknown key; allowed here: id, src"),
             std::string::npos)
       << item;
 }
 
 TEST(ScenarioFile, WrongTypeNamesWhatIsAllowed) {
   const std::string e = ErrorOf(std::string(kBase) + "[run]\nduration = \"long\"\n");
-  EXPECT_NE(e.find("t.toml:18: run.duration: got a string; allowed: a number > 0"),
+  EXPECT_NE(e.find("t.toml:20: run.duration: got a string; allowed: a number > 0"),
             std::string::npos)
       << e;
-  const std::string p = ErrorOf(std::string(kBase) + "[world]\nserver = [1]\n");
-  EXPECT_NE(p.find("t.toml:18: world.server: got an array; allowed: [x, y]"), std::string::npos)
+  std::string one = kBase;  // line 3 sets world.server
+  one.replace(one.find("server = [2, 38]"), 16, "server = [1]");
+  const std::string p = ErrorOf(one);
+  EXPECT_NE(p.find("t.toml:3: world.server: got an array; allowed: [x, y]"), std::string::npos)
       << p;
   const std::string i = ErrorOf(std::string(kBase) + "[controller]\nalgorithm = 1.5\n");
   EXPECT_NE(i.find("controller.algorithm: got a float; allowed: an integer in 1..2"),
@@ -154,7 +158,7 @@ TEST(ScenarioFile, WrongTypeNamesWhatIsAllowed) {
 
 TEST(ScenarioFile, OutOfRangeNamesTheRange) {
   const std::string e = ErrorOf(std::string(kBase) + "[dsr]\nmax_salvage_count = 16\n");
-  EXPECT_NE(e.find("t.toml:18: dsr.max_salvage_count: 16 is out of range; allowed: an integer "
+  EXPECT_NE(e.find("t.toml:20: dsr.max_salvage_count: 16 is out of range; allowed: an integer "
                    "in 0..15"),
             std::string::npos)
       << e;
@@ -163,7 +167,7 @@ TEST(ScenarioFile, OutOfRangeNamesTheRange) {
             std::string::npos)
       << r;
   const std::string n = ErrorOf(std::string(kBase) + "[run]\nsnapshot = -1\n");
-  EXPECT_NE(n.find("t.toml:18: run.snapshot: -1 is out of range"), std::string::npos) << n;
+  EXPECT_NE(n.find("t.toml:20: run.snapshot: -1 is out of range"), std::string::npos) << n;
 }
 
 // Keys that would change nothing are not offered (issue #14): R_e has one
@@ -197,18 +201,46 @@ TEST(ScenarioFile, DurationsPrintAsExactDecimals) {
   EXPECT_EQ(back.dsr.nonprop_request_timeout, s.dsr.nonprop_request_timeout);
 }
 
+// Input that used to pass the file checks and then fail while the stack was
+// built (issue #14) is refused by Validate, naming the key and what it allows.
+TEST(ScenarioFile, ModelRulesAreInputErrors) {
+  const std::string rate = ErrorOf(std::string(kBase) + "[radio]\ndata_rate_mbps = 6\n");
+  EXPECT_NE(rate.find("t.toml:20: radio.data_rate_mbps: 6 Mbit/s is not a rate of 802.11b; "
+                      "allowed: 1, 2, 5.5, 11"),
+            std::string::npos)
+      << rate;
+  const std::string ctl = ErrorOf(std::string(kBase) + "[radio]\ncontrol_rate_mbps = 54\n");
+  EXPECT_NE(ctl.find("radio.control_rate_mbps: 54 Mbit/s is not a rate of 802.11b"),
+            std::string::npos)
+      << ctl;
+  const std::string d1 =
+      ErrorOf(std::string(kBase) + "[controller.terms.neighbour]\nd0 = 2\nd1 = 2\n");
+  EXPECT_NE(d1.find("controller.terms.neighbour: NeighbourTerm: need"), std::string::npos) << d1;
+  const std::string esc =
+      ErrorOf(std::string(kBase) + "[controller.escape]\nenabled = true\nmin_progress = 0\n");
+  EXPECT_NE(esc.find("controller.escape: EscapeConfig: need"), std::string::npos) << esc;
+  const std::string target = ErrorOf(kBase, {"target.center=[20, 20]"});
+  EXPECT_NE(target.find("target.center: (20.000000, 20.000000) is inside world.obstacles[0]"),
+            std::string::npos)
+      << target;
+  const std::string server = ErrorOf(kBase, {"world.server=[20, 21]"});
+  EXPECT_NE(server.find("world.server: (20.000000, 21.000000) is inside world.obstacles[0]"),
+            std::string::npos)
+      << server;
+}
+
 TEST(ScenarioFile, ImpossibleGeometryPointsAtTheKey) {
-  // Vehicle 1 inside obstacle 0 (centre (20, 20), radius 3): line 6 sets starts.
+  // Vehicle 1 inside obstacle 0 (centre (20, 20), radius 3): line 8 sets starts.
   std::string inside = kBase;
   inside.replace(inside.find("[5, 2]"), 6, "[21, 20]");
   const std::string e = ErrorOf(inside);
-  EXPECT_NE(e.find("t.toml:6: vehicles[1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:8: vehicles[1]"), std::string::npos) << e;
   EXPECT_NE(e.find("inside world.obstacles[0]"), std::string::npos) << e;
-  // Target outside the area: line 8 sets target.center.
+  // Target outside the area: line 10 sets target.center.
   std::string outside = kBase;
   outside.replace(outside.find("[30, 30]"), 8, "[50, 30]");
   const std::string t = ErrorOf(outside);
-  EXPECT_NE(t.find("t.toml:8: target.center"), std::string::npos) << t;
+  EXPECT_NE(t.find("t.toml:10: target.center"), std::string::npos) << t;
   EXPECT_NE(t.find("outside the area"), std::string::npos) << t;
 }
 
