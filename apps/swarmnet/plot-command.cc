@@ -75,6 +75,14 @@ std::string GnuplotQuoted(const std::string& text) {
   return out + "'";
 }
 
+// "fig2 (alg1), seed 1 run 3 -- run_id 7": the run number is the replication
+// (runs.run); run_id is the database's row, named as such. The titles are
+// set `noenhanced`: an underscore is text, not a subscript.
+std::string RunTitle(const results::RunRecord& r, int64_t run_id) {
+  return r.scenario + " (" + r.algorithm + "), seed " + std::to_string(r.seed) + " run " +
+         std::to_string(r.run) + " -- run_id " + std::to_string(run_id);
+}
+
 // Runs gnuplot (found on PATH) on `script` as its only argument, with no
 // shell in between; throws if gnuplot cannot be started or does not exit 0.
 void RunGnuplot(const fs::path& script) {
@@ -170,9 +178,8 @@ void PlotRun(const RunRecord& r, int64_t run_id, const fs::path& dir) {
   const int vehicles = paths.empty() ? 0 : paths.rbegin()->first + 1;
 
   // --- trajectories figure ---
-  std::string body = "set title 'run " + std::to_string(run_id) + ": " + r.scenario + " (" +
-                     r.algorithm +
-                     "), trajectories'\nset size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
+  std::string body = "set title " + GnuplotQuoted(RunTitle(r, run_id) + ": trajectories") +
+                     " noenhanced\nset size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
                      "set key outside right top\nset grid\n";
   std::string plot =
       "plot 'obstacles.dat' with filledcurves closed fc rgb '#b0b0b0' fs solid 0.8 "
@@ -217,9 +224,9 @@ void PlotRun(const RunRecord& r, int64_t run_id, const fs::path& dir) {
     ids.push_back(id);
   }
   thr.close();
-  std::string tbody = "set title 'run " + std::to_string(run_id) + ": " + r.scenario + " (" +
-                      r.algorithm +
-                      "), throughput per snapshot'\n"
+  std::string tbody = "set title " +
+                      GnuplotQuoted(RunTitle(r, run_id) + ": throughput per snapshot") +
+                      " noenhanced\n"
                       "set xlabel 'snapshot'\nset ylabel 'throughput (kbit/s)'\nset grid\n"
                       "set key outside right top\nset yrange [0:*]\n";
   std::string tplot = "plot ";

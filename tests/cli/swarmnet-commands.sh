@@ -97,6 +97,9 @@ done
 printf 'base = "fig2"\nname = "s"\nreplications = 3\n[parameters]\n"radio.data_rate_mbps" = [2, 11]\n"run.duration" = [5]\n' >small.toml
 "$SWARMNET" sweep small.toml --db s.db -j 2 >sweep.txt 2>&1 || fail "sweep: $(cat sweep.txt)"
 [ "$(q s.db "SELECT count(*) FROM runs WHERE sweep = 's' AND status = 'ok'")" = 6 ] || fail "sweep runs"
+# Titles name the scenario, the run number (runs.run) and the run_id as such.
+grep -q "set title 'fig2 (alg1), seed 1 run 1 -- run_id 1: trajectories' noenhanced" plots/trajectories.gp ||
+  fail "trajectory title: $(grep 'set title' plots/trajectories.gp)"
 "$SWARMNET" plot s.db --sweep s --param radio.data_rate_mbps --metric delivery.flow1 --out plots >plot.txt 2>&1 || fail "plot sweep: $(cat plot.txt)"
 P=plots/delivery.flow1-vs-radio.data_rate_mbps
 [ -s $P.svg ] && [ -s $P.png ] || fail "sweep plot files"
