@@ -229,6 +229,20 @@ TEST(ScenarioFile, ModelRulesAreInputErrors) {
       << server;
 }
 
+// The file parser and Validate agree on every bound (issue #14 found three
+// that differed): a value one accepts the other accepts too.
+TEST(ScenarioFile, ParserAndValidateAgreeOnBounds) {
+  EXPECT_NE(ErrorOf(kBase, {"flows.0.payload_bytes=1401"}).find("an integer in 1..1400"),
+            std::string::npos);
+  EXPECT_NO_THROW(ParseScenario(kBase, "t.toml", {"flows.0.payload_bytes=1400"}));
+  EXPECT_NE(ErrorOf(kBase, {"exchange.ideal_min_success=0"}).find("a number > 0 and <= 1"),
+            std::string::npos);
+  EXPECT_NO_THROW(ParseScenario(kBase, "t.toml", {"exchange.ideal_min_success=1"}));
+  EXPECT_NO_THROW(ParseScenario(kBase, "t.toml", {"radio.log_distance_exponent=0"}));
+  EXPECT_NE(ErrorOf(kBase, {"radio.log_distance_exponent=-1"}).find("a number >= 0"),
+            std::string::npos);
+}
+
 TEST(ScenarioFile, ImpossibleGeometryPointsAtTheKey) {
   // Vehicle 1 inside obstacle 0 (centre (20, 20), radius 3): line 8 sets starts.
   std::string inside = kBase;
