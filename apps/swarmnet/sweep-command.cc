@@ -55,17 +55,20 @@ class SweepCommand final : public Command {
     } catch (const sweep::SweepError& e) {
       throw UsageError(e.what());
     }
-    // A base that is not a built-in is a file next to the sweep file.
+    // A base that is not a built-in is a file named relative to the sweep
+    // file (never to the working directory), canonical, so the same sweep
+    // started from anywhere finds the same runs.
     if (!scenario::FindBuiltin(spec.base)) {
-      const std::filesystem::path base(spec.base);
-      if (base.is_relative() && !std::filesystem::exists(base)) {
-        spec.base = (std::filesystem::path(file_).parent_path() / base).lexically_normal().string();
-      }
+      std::filesystem::path base(spec.base);
+      if (base.is_relative()) base = std::filesystem::path(file_).parent_path() / base;
+      std::error_code ec;
+      const std::filesystem::path canonical = std::filesystem::weakly_canonical(base, ec);
+      spec.base = (ec ? base.lexically_normal() : canonical).string();
     }
-    const std::vector<results::RunSpec> specs = sweep::Expand(spec);
-    for (const auto& s : specs) {
+    std::vector<results::RunSpec> specs = sweep::Expand(spec);
+    for (auto& s : specs) {
       try {
-        scenario::ScenarioForSpec(s);
+        s.content = scenario::ContentDigest(scenario::ScenarioForSpec(s));
       } catch (const scenario::ScenarioError& e) {
         throw UsageError(file_ + ": run " + s.Key() + ": " + e.what());
       }

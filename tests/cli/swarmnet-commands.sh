@@ -86,6 +86,20 @@ echo "ok: run recorded (flows: $(q r.db "SELECT group_concat(rx_packets) FROM fl
 cmp -s shown.toml shown2.toml || fail "--show of the dumped file differs from the built-in"
 "$SWARMNET" scenarios | grep -q "^fig5 " || fail "scenarios list"
 
+# --- 3b. resume keys: the resolved scenario's content, the base found from the sweep file
+mkdir -p sw other
+"$SWARMNET" scenarios --show fig2 --set run.duration=3 >sw/mybase.toml || fail "show for resume"
+printf 'base = "mybase.toml"\nname = "edit"\nreplications = 2\n' >sw/edit.toml
+"$SWARMNET" sweep sw/edit.toml --db e.db >e1.txt 2>&1 || fail "edit sweep 1: $(cat e1.txt)"
+grep -q "2 runs, 0 already done, 2 ran now" e1.txt || fail "edit sweep 1: $(cat e1.txt)"
+(cd other && "$SWARMNET" sweep ../sw/edit.toml --db ../e.db >../e2.txt 2>&1) || fail "edit sweep 2: $(cat e2.txt)"
+grep -q "2 runs, 2 already done, 0 ran now" e2.txt || fail "same sweep from another directory re-ran: $(cat e2.txt)"
+sed -i 's/^detection_range = .*/detection_range = 4/' sw/mybase.toml
+"$SWARMNET" sweep sw/edit.toml --db e.db >e3.txt 2>&1 || fail "edit sweep 3: $(cat e3.txt)"
+grep -q "2 runs, 0 already done, 2 ran now" e3.txt || fail "an edited base kept old results as done: $(cat e3.txt)"
+[ "$(q e.db "SELECT count(*) FROM runs WHERE sweep = 'edit'")" = 4 ] || fail "edit sweep rows"
+echo "ok: resume keys follow the resolved scenario, not the working directory"
+
 # --- 4. plots ------------------------------------------------------------------
 "$SWARMNET" plot r.db --out plots >plot.txt 2>&1 || fail "plot run: $(cat plot.txt)"
 for f in trajectories throughput; do

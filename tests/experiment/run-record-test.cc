@@ -9,7 +9,7 @@
 namespace swarmnet::results {
 namespace {
 
-RunSpec Spec() { return {"paper-flows", 7, 3, {{"speed", "2"}, {"algorithm", "dsr"}}}; }
+RunSpec Spec() { return {"paper-flows", 7, 3, {{"speed", "2"}, {"algorithm", "dsr"}}, ""}; }
 
 TEST(RunSpecKey, IsStableAndIndependentOfParamOrder) {
   const RunSpec a = Spec();
@@ -37,11 +37,11 @@ TEST(RunSpecKey, DiffersInEveryField) {
 
 TEST(RunSpecKey, SeparatorsInValuesCannotForgeAnotherKey) {
   // Without escaping both would read "s|a=1,b=2|seed=1|run=1".
-  const RunSpec one{"s", 1, 1, {{"a", "1,b=2"}}};
-  const RunSpec two{"s", 1, 1, {{"a", "1"}, {"b", "2"}}};
+  const RunSpec one{"s", 1, 1, {{"a", "1,b=2"}}, ""};
+  const RunSpec two{"s", 1, 1, {{"a", "1"}, {"b", "2"}}, ""};
   EXPECT_NE(one.Key(), two.Key());
-  const RunSpec pipe{"s|a=1", 1, 1, {}};
-  const RunSpec plain{"s", 1, 1, {{"a", "1"}}};
+  const RunSpec pipe{"s|a=1", 1, 1, {}, ""};
+  const RunSpec plain{"s", 1, 1, {{"a", "1"}}, ""};
   EXPECT_NE(pipe.Key(), plain.Key());
 }
 
@@ -106,5 +106,21 @@ TEST(FailedRecord, CarriesTheSpecIdentityAndError) {
   EXPECT_EQ(r.started_at.size(), 20u);  // YYYY-MM-DDTHH:MM:SSZ
 }
 
+}  // namespace
+}  // namespace swarmnet::results
+
+namespace swarmnet::results {
+namespace {
+// The resolved scenario's digest is part of the identity: an edited base is a
+// new run, an unchanged one the same (issue #14).
+TEST(RunSpecKey, ContentDigestIsPartOfTheKey) {
+  RunSpec a = Spec(), b = Spec();
+  EXPECT_EQ(a.Key(), b.Key());
+  a.content = "0123456789abcdef";
+  EXPECT_NE(a.Key(), b.Key());
+  EXPECT_EQ(a.Key(), b.Key() + "|content=0123456789abcdef");
+  b.content = a.content;
+  EXPECT_EQ(a.Key(), b.Key());
+}
 }  // namespace
 }  // namespace swarmnet::results

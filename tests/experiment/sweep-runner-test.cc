@@ -144,7 +144,7 @@ TEST(SweepRunner, LargeRecordsDoNotDeadlockThePipes) {
   TempPath path(".db");
   ResultsDb db(path.str(), "test");
   std::vector<RunSpec> specs;
-  for (uint64_t run = 1; run <= 4; ++run) specs.push_back({"big", 1, run, {}});
+  for (uint64_t run = 1; run <= 4; ++run) specs.push_back({"big", 1, run, {}, ""});
   SweepRunner runner(db, {.sweep = "s", .jobs = 3});
   // ~4 MB of JSON per record, far over a 64 KiB pipe buffer.
   runner.Run(specs, [](const RunSpec& spec) {
@@ -212,7 +212,7 @@ TEST(SweepRunner, InProcessCatchesExceptionsToo) {
   ResultsDb db(path.str(), "test");
   SweepRunner runner(db, {.sweep = "s"});
   const SweepSummary sum = runner.RunInProcess(
-      {{"x", 1, 1, {}}}, [](const RunSpec&) -> RunRecord { throw std::runtime_error("nope"); });
+      {{"x", 1, 1, {}, ""}}, [](const RunSpec&) -> RunRecord { throw std::runtime_error("nope"); });
   EXPECT_EQ(sum.failed, 1u);
   EXPECT_EQ(db.ReadRun(db.RunIds("s").at(0)).error, "nope");
 }
@@ -297,7 +297,7 @@ TEST(SweepProgressFormat, DurationsLinesAndBar) {
   EXPECT_EQ(FormatDuration(245), "4m05s");
   EXPECT_EQ(FormatDuration(3 * 3600 + 2 * 60 + 9), "3h02m");
   ProgressTracker tracker(4, 2, 1);
-  const RunSpec spec{"s", 1, 1, {}};
+  const RunSpec spec{"s", 1, 1, {}, ""};
   RunRecord r = results::FailedRecord(spec, "boom");
   r.wall_time_s = 10;
   const SweepProgress p = tracker.Finished(spec, r);

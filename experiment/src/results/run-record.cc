@@ -53,6 +53,7 @@ std::string RunSpec::Key() const {
     AppendEscaped(out, sorted[i].second);
   }
   out += "|seed=" + std::to_string(seed) + "|run=" + std::to_string(run);
+  if (!content.empty()) out += "|content=" + content;
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "swarmnet/experiment/scenario/scenario-run.h"
 
+#include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -7,6 +9,17 @@
 #include "swarmnet/experiment/version.h"
 
 namespace swarmnet::scenario {
+
+std::string ContentDigest(const SwarmScenario& scenario) {
+  uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis
+  for (const unsigned char c : ToToml(scenario)) {
+    h ^= c;
+    h *= 1099511628211ull;  // FNV prime
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
 
 results::RunRecord ToRunRecord(const SwarmScenario& s, const SwarmResult& r,
                                const std::string& label) {

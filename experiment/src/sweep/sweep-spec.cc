@@ -311,7 +311,7 @@ std::vector<results::RunSpec> Expand(const SweepSpec& spec) {
     results::ParamList params;
     for (size_t p = 0; p < spec.parameters.size(); ++p)
       params.emplace_back(spec.parameters[p].name, spec.parameters[p].values[index[p]]);
-    for (const uint64_t run : spec.runs) out.push_back({spec.base, spec.seed, run, params});
+    for (const uint64_t run : spec.runs) out.push_back({spec.base, spec.seed, run, params, ""});
     // Odometer: the last parameter turns fastest.
     size_t p = spec.parameters.size();
     while (p > 0) {

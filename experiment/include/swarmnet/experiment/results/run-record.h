@@ -19,11 +19,16 @@ struct RunSpec {
   uint64_t seed = 1;
   uint64_t run = 1;
   ParamList params;  // the overrides this run applies to the scenario
+  // A digest of the resolved scenario this spec runs (its TOML after every
+  // override; ContentDigest), or empty. Part of the key, so editing the base
+  // file makes its runs new runs instead of keeping old results as done.
+  std::string content;
 
   // Stable identity for resume: scenario, params sorted by name (then value),
   // seed and run, as "scenario|name=value,...|seed=S|run=R" with '%', '|',
   // ',' and '=' inside names and values percent-encoded, so distinct specs
-  // never share a key and the order the params were given in does not matter.
+  // never share a key and the order the params were given in does not matter;
+  // then "|content=D" when `content` is set.
   std::string Key() const;
 };
 

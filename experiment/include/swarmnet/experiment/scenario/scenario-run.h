@@ -21,6 +21,10 @@ results::RunRecord ToRunRecord(const SwarmScenario& scenario, const SwarmResult&
 // ScenarioError.
 SwarmScenario ScenarioForSpec(const results::RunSpec& spec);
 
+// 64-bit FNV-1a of ToToml(scenario), as 16 hex digits: the same resolved
+// scenario gives the same digest on every machine and run.
+std::string ContentDigest(const SwarmScenario& scenario);
+
 // Runs ScenarioForSpec(spec) to completion.
 results::RunRecord RunSpecScenario(const results::RunSpec& spec);
 
