@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dsr-source-route.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/dsr/dsr-routing.h"
-#include "dsr-source-route.h"
 #include "swarmnet/routing/ipv4/ipv4.h"
 
 namespace swarmnet {

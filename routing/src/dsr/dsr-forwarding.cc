@@ -1,10 +1,10 @@
 // Relaying source-routed DSR packets (RFC 4728 §8.1.4) and what a node
 // learns from the packets it relays or receives (§3.4.1, §8.1.4, §8.2.5).
 #include "dsr-datagram.h"
+#include "dsr-source-route.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/dsr/dsr-routing.h"
-#include "dsr-source-route.h"
 #include "swarmnet/routing/ipv4/ipv4.h"
 
 namespace swarmnet {

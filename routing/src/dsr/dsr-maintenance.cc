@@ -3,10 +3,10 @@
 // reports it to the packet's source with a Route Error (NODE_UNREACHABLE),
 // and salvages the packet over another cached route if it has one.
 #include "dsr-datagram.h"
+#include "dsr-source-route.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/dsr/dsr-routing.h"
-#include "dsr-source-route.h"
 #include "swarmnet/routing/ipv4/ipv4.h"
 
 namespace swarmnet {

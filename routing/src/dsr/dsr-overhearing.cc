@@ -3,10 +3,10 @@
 // Errors heard in passing, and automatic route shortening with gratuitous
 // Route Replies (§3.4.3, §8.4.3).
 #include "dsr-datagram.h"
+#include "dsr-source-route.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/routing/dsr/dsr-routing.h"
-#include "dsr-source-route.h"
 #include "swarmnet/routing/ipv4/ipv4.h"
 
 namespace swarmnet {

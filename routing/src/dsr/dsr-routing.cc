@@ -5,9 +5,9 @@
 #include <stdexcept>
 
 #include "dsr-datagram.h"
+#include "dsr-source-route.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/simulation.h"
-#include "dsr-source-route.h"
 #include "swarmnet/routing/ipv4/ipv4.h"
 #include "swarmnet/routing/wire/arp.h"
 

@@ -18,8 +18,8 @@
 #include "swarmnet/core/geometry/rect.h"
 #include "swarmnet/core/geometry/vec2.h"
 #include "swarmnet/routing/dsr/dsr-config.h"
-#include "swarmnet/wifi/phy/wifi-mode.h"
 #include "swarmnet/swarm/knowledge-exchange.h"
+#include "swarmnet/wifi/phy/wifi-mode.h"
 
 namespace swarmnet {
 

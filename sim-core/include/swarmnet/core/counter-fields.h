@@ -32,7 +32,9 @@ struct CounterField {
 };
 
 template <class C>
-concept DescribedCounters = requires { C::kFields; };
+concept DescribedCounters = requires {
+  C::kFields;
+};
 
 template <class C>
 concept HasDropReasons = requires(const C& c) {

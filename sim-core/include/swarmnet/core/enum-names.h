@@ -30,7 +30,9 @@ template <class E>
 struct EnumNames;  // specialised once per enum, beside the enum
 
 template <class E>
-concept NamedEnum = requires { EnumNames<E>::kTable; };
+concept NamedEnum = requires {
+  EnumNames<E>::kTable;
+};
 
 // The table's name for `v` ("?" for a value the table lacks).
 template <NamedEnum E>
