@@ -3,6 +3,7 @@
 //   swarmnet link --from 0,0 --to 20,0 --obstacle 10,0.5,3   # link budget
 //   swarmnet run fig2 --set run.duration=20                  # one scenario run
 //   swarmnet sweep examples/scenarios/alg-compare.toml -j 2  # a resumable sweep
+//   swarmnet merge all.db node1.db node2.db                  # one database from several
 //   swarmnet plot results.db --out plots                     # pictures of the latest run
 //   swarmnet <subcommand> --help
 //
@@ -19,6 +20,7 @@
 
 #include "command.h"
 #include "link-command.h"
+#include "merge-command.h"
 #include "plot-command.h"
 #include "run-command.h"
 #include "scenarios-command.h"
@@ -40,6 +42,8 @@ constexpr CommandEntry kCommands[] = {
      &swarmnet::cli::MakeRunCommand},
     {"sweep", "Run a parameter sweep (resumable; local workers or MPI) into the results database",
      &swarmnet::cli::MakeSweepCommand},
+    {"merge", "Merge results databases (one per cluster node, say) into one; same runs kept once",
+     &swarmnet::cli::MakeMergeCommand},
     {"scenarios", "List the built-in scenarios, print one as TOML, or list every scenario key",
      &swarmnet::cli::MakeScenariosCommand},
     {"plot", "Plot a run (trajectories, throughput) or a sweep (metric vs parameter, 95% CI)",

@@ -7,10 +7,11 @@
 
 namespace swarmnet::results {
 
-SqliteConnection::SqliteConnection(std::string path) : path_(std::move(path)) {
+SqliteConnection::SqliteConnection(std::string path, Mode mode) : path_(std::move(path)) {
   sqlite3* raw = nullptr;
-  const int rc =
-      sqlite3_open_v2(path_.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  const int flags =
+      mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const int rc = sqlite3_open_v2(path_.c_str(), &raw, flags, nullptr);
   db_.reset(raw);  // sqlite3_open_v2 returns a handle even on failure; it must be closed
   if (rc != SQLITE_OK) {
     const std::string msg = raw != nullptr ? sqlite3_errmsg(raw) : sqlite3_errstr(rc);
@@ -65,6 +66,13 @@ SqliteStatement& SqliteStatement::BindNull(int index) {
   return *this;
 }
 
+SqliteStatement& SqliteStatement::BindColumn(int index, const SqliteStatement& from, int column) {
+  if (sqlite3_bind_value(stmt_.get(), index, sqlite3_column_value(from.stmt_.get(), column)) !=
+      SQLITE_OK)
+    db_.Fail("bind in " + sql_);
+  return *this;
+}
+
 bool SqliteStatement::Step() {
   const int rc = sqlite3_step(stmt_.get());
   if (rc == SQLITE_ROW) return true;
@@ -81,6 +89,10 @@ void SqliteStatement::Reset() {
   sqlite3_reset(stmt_.get());
   sqlite3_clear_bindings(stmt_.get());
 }
+
+int SqliteStatement::ColumnCount() const { return sqlite3_column_count(stmt_.get()); }
+
+int SqliteStatement::Type(int column) const { return sqlite3_column_type(stmt_.get(), column); }
 
 bool SqliteStatement::IsNull(int column) const {
   return sqlite3_column_type(stmt_.get(), column) == SQLITE_NULL;

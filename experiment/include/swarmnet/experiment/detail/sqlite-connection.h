@@ -15,8 +15,11 @@ namespace swarmnet::results {
 
 class SqliteConnection {
  public:
-  // Opens (creating if absent) the database file; throws if it cannot.
-  explicit SqliteConnection(std::string path);
+  enum class Mode { kReadWriteCreate, kReadOnly };
+  // Opens the database file (kReadWriteCreate: creating it if absent;
+  // kReadOnly: never writes it, fails if it does not exist); throws if it
+  // cannot.
+  explicit SqliteConnection(std::string path, Mode mode = Mode::kReadWriteCreate);
 
   const std::string& Path() const { return path_; }
   sqlite3* Handle() const { return db_.get(); }
@@ -44,6 +47,9 @@ class SqliteStatement {
   SqliteStatement& Bind(int index, double value);  // NaN binds NULL
   SqliteStatement& Bind(int index, std::string_view value);
   SqliteStatement& BindNull(int index);
+  // Binds column `column` of `from`'s current row as it is (type and value),
+  // whatever its type: for copying rows between databases.
+  SqliteStatement& BindColumn(int index, const SqliteStatement& from, int column);
 
   // Advances; true while a row is available, false when done.
   bool Step();
@@ -51,6 +57,9 @@ class SqliteStatement {
   void Run();
   void Reset();  // clears bindings too
 
+  int ColumnCount() const;
+  int Type(
+      int column) const;  // SQLITE_INTEGER, SQLITE_FLOAT, SQLITE_TEXT, SQLITE_BLOB, SQLITE_NULL
   bool IsNull(int column) const;
   int64_t Int64(int column) const;
   double Real(int column) const;  // NULL reads as NaN
