@@ -24,9 +24,20 @@
 namespace swarmnet::cli {
 namespace {
 
-void PrintSummary(const sweep::SweepSummary& s, const std::string& name, const std::string& db) {
+void PrintSummary(const sweep::SweepSummary& s, const std::string& name, const std::string& db,
+                  bool stats) {
   std::printf("sweep %s: %zu runs, %zu already done, %zu ran now, %zu failed; results in %s\n",
               name.c_str(), s.total, s.skipped, s.ran, s.failed, db.c_str());
+  if (!stats) return;
+  // On stderr, with the progress: stdout stays the one summary line.
+  const double n = s.ran > 0 ? static_cast<double>(s.ran) : 1.0;
+  std::fflush(stdout);
+  std::fprintf(stderr,
+               "sweep stats: %zu runs in %.3f s wall; workers %.3f s CPU (%.2f ms per run); "
+               "this process %.3f s CPU (%.2f ms per run), of which writing the database %.3f s "
+               "(%.2f ms per run)\n",
+               s.ran, s.wall_s, s.workers_cpu_s, 1e3 * s.workers_cpu_s / n, s.self_cpu_s,
+               1e3 * s.self_cpu_s / n, s.write_cpu_s, 1e3 * s.write_cpu_s / n);
 }
 
 constexpr const char* kNoMpi =
@@ -51,6 +62,9 @@ class SweepCommand final : public Command {
         ->check(CLI::Range(1, 256));
     app.add_flag("--mpi", mpi_, "distribute the runs over MPI ranks (rank 0 writes the database)");
     app.add_flag("--retry-failed", retry_failed_, "run failed runs again");
+    app.add_flag("--stats", stats_,
+                 "after the summary, print to stderr where the time went: wall, the workers' CPU, "
+                 "this process's CPU and the time spent writing the database");
     app.add_flag("--check", check_,
                  "validate the sweep file and every run it expands to, print the count, run "
                  "nothing");
@@ -104,7 +118,7 @@ class SweepCommand final : public Command {
     }
     sweep::SweepRunner runner(*db, options);
     const sweep::SweepSummary summary = runner.Run(specs, &scenario::RunSpecScenario);
-    PrintSummary(summary, spec.name, db_);
+    PrintSummary(summary, spec.name, db_, stats_);
     return 0;
   }
 
@@ -119,7 +133,7 @@ class SweepCommand final : public Command {
     } catch (const results::ResultsDbOpenError& e) {
       throw UsageError("--db: " + std::string(e.what()));
     }
-    if (out.rank == 0) PrintSummary(out.summary, name, db_);
+    if (out.rank == 0) PrintSummary(out.summary, name, db_, stats_);
     return 0;
   }
 
@@ -129,6 +143,7 @@ class SweepCommand final : public Command {
   bool mpi_ = false;
   bool retry_failed_ = false;
   bool check_ = false;
+  bool stats_ = false;
 };
 
 }  // namespace

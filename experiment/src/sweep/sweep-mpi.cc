@@ -2,10 +2,12 @@
 
 #include "sweep/sweep-mpi.h"
 
+#include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <stdexcept>
 #include <string>
@@ -27,8 +29,27 @@ void Check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
 }
 
+// Waits for a message without spinning. A blocking MPI_Probe busy-polls in
+// Open MPI, so rank 0, which mostly waits, would hold a whole core that a
+// worker needs (measured in docs/PERFORMANCE.md: with 2 ranks on 2 cores,
+// rank 0 used as much CPU as the worker). Polls with MPI_Iprobe and sleeps
+// between polls, 20 us doubling up to 1 ms: an answer that is ready at once
+// costs almost nothing, a long wait a few polls per millisecond, and a run
+// (tens of milliseconds and more) is delayed by at most 1 ms.
+void WaitFor(MPI_Comm comm, int source, int tag, MPI_Status* status) {
+  long sleep_ns = 20'000;
+  while (true) {
+    int ready = 0;
+    Check(MPI_Iprobe(source, tag, comm, &ready, status), "MPI_Iprobe");
+    if (ready != 0) return;
+    const timespec pause{0, sleep_ns};
+    nanosleep(&pause, nullptr);
+    sleep_ns = std::min(2 * sleep_ns, 1'000'000L);
+  }
+}
+
 std::string Receive(MPI_Comm comm, int source, int tag, MPI_Status* status) {
-  Check(MPI_Probe(source, tag, comm, status), "MPI_Probe");
+  WaitFor(comm, source, tag, status);
   int count = 0;
   Check(MPI_Get_count(status, MPI_BYTE, &count), "MPI_Get_count");
   std::string buffer(static_cast<size_t>(count), '\0');

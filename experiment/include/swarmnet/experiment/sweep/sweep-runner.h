@@ -33,6 +33,13 @@ struct SweepSummary {
   size_t skipped = 0;  // already in the database
   size_t ran = 0;      // executed now
   size_t failed = 0;   // of those, failed
+  // Where the time went (`swarmnet sweep --stats`, docs/PERFORMANCE.md):
+  // wall time of the sweep, CPU time of this process (the coordinator:
+  // forking, reading the workers' records, decoding them, writing the
+  // database) and of its reaped worker processes (0 under MPI, where the
+  // workers are other ranks), and the part of this process's CPU time spent
+  // in ResultsDb::WriteRun.
+  double wall_s = 0, self_cpu_s = 0, workers_cpu_s = 0, write_cpu_s = 0;
 };
 
 // How the pending specs get executed: calls on_result once per index, in
