@@ -289,6 +289,13 @@ if(TARGET swarmnet)
   set_property(TEST ${bad_input_tests} PROPERTY LABELS "cli;bad-input")
   set_property(TEST ${bad_input_tests} PROPERTY TIMEOUT 90)
 
+  # swarmnet merge: a split sweep merged equals the whole, bad inputs exit 2
+  # with OUT unchanged, SIGKILL at 12 seeded random points leaves OUT as it
+  # was or complete.
+  add_test(NAME cli.swarmnet-merge COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarmnet-merge.sh
+    $<TARGET_FILE:swarmnet> 12 7)
+  set_tests_properties(cli.swarmnet-merge PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 600)
+
   # The swarmnet run/sweep/plot/scenarios subcommands end to end.
   add_test(NAME cli.swarmnet-commands COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarmnet-commands.sh
     $<TARGET_FILE:swarmnet> ${CMAKE_SOURCE_DIR}/examples/scenarios)
