@@ -67,6 +67,12 @@ TEST(SweepRunner, RecordsEverySpecOnceWithItsValues) {
   EXPECT_EQ(sum.ran, 18u);
   EXPECT_EQ(sum.failed, 0u);
   EXPECT_EQ(sum.skipped, 0u);
+  // --stats: the workers are reaped children; the writes are part of this
+  // process's CPU time, which is part of the sweep's duration on 1 core or more.
+  EXPECT_GT(sum.wall_s, 0.0);
+  EXPECT_GT(sum.workers_cpu_s, 0.0);
+  EXPECT_GT(sum.write_cpu_s, 0.0);
+  EXPECT_LE(sum.write_cpu_s, sum.self_cpu_s + 1e-3);
   EXPECT_EQ(Count(db, "SELECT count(*) FROM runs"), 18);
   EXPECT_EQ(Count(db, "SELECT count(DISTINCT run_key) FROM runs"), 18);
   for (const RunSpec& spec : specs) {
