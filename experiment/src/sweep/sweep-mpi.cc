@@ -34,7 +34,7 @@ void Check(int rc, const char* what) {
 // worker needs (measured in docs/PERFORMANCE.md: with 2 ranks on 2 cores,
 // rank 0 used as much CPU as the worker). Polls with MPI_Iprobe and sleeps
 // between polls, 20 us doubling up to 1 ms: an answer that is ready at once
-// costs almost nothing, a long wait a few polls per millisecond, and a run
+// costs almost nothing, a long wait one poll per millisecond, and a run
 // (tens of milliseconds and more) is delayed by at most 1 ms.
 void WaitFor(MPI_Comm comm, int source, int tag, MPI_Status* status) {
   long sleep_ns = 20'000;
