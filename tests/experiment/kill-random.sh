@@ -59,11 +59,12 @@ echo "kill-random: reference run ${T_RUN} ms, sweep of $TOTAL runs ${T_SWEEP} ms
 
 X=$SEED
 # Next delay in ms for a command of T ms: i odd uniform over 0 .. 1.1 T,
-# i even within 0.85 T .. T (where the results are written).
+# i even within 0.85 T .. T (where the results are written). Sets D rather
+# than printing it: $(delay ...) would run in a subshell and lose X.
 delay() {
   X=$(((X * 1103515245 + 12345) % 2147483648))
   r=$((X / 65536 % 10000))
-  if [ $(($1 % 2)) = 1 ]; then echo $(($2 * 11 * r / 100000)); else echo $(($2 * 85 / 100 + $2 * 15 * r / 1000000)); fi
+  if [ $(($1 % 2)) = 1 ]; then D=$(($2 * 11 * r / 100000)); else D=$(($2 * 85 / 100 + $2 * 15 * r / 1000000)); fi
 }
 sleep_ms() { sleep "$(($1 / 1000)).$(printf %03d $(($1 % 1000)))"; }
 
@@ -84,7 +85,7 @@ check() {  # DB WHAT REF_SHAPE
 i=0; completed=0
 while [ $i -lt "$KILLS" ]; do
   i=$((i + 1))
-  d=$(delay $i "$T_RUN")
+  delay $i "$T_RUN"; d=$D
   before=$([ -e "$TMP/run.db" ] && q "$TMP/run.db" "SELECT count(*) FROM runs" || echo 0)
   "$SWARMNET" $RUN_ARGS --db "$TMP/run.db" >/dev/null 2>&1 &
   pid=$!
@@ -107,7 +108,7 @@ while [ $i -lt "$KILLS" ]; do
   # skips the stored runs), plus the start-up a plain run measures.
   left=$([ -e "$DB" ] && q "$DB" "SELECT $TOTAL - count(*) FROM runs" || echo "$TOTAL")
   [ "$left" = 0 ] && left=$TOTAL
-  d=$(delay $i $((T_SWEEP * left / TOTAL + T_RUN / 2)))
+  delay $i $((T_SWEEP * left / TOTAL + T_RUN / 2)); d=$D
   # A database the sweep has completed starts over, so that every kill
   # lands in a sweep with work left to do.
   if [ -e "$DB" ] && [ "$(q "$DB" "SELECT count(*) FROM runs")" = "$TOTAL" ]; then
