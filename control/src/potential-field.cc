@@ -14,9 +14,12 @@ void Require(bool ok, const char* what) {
 
 PotentialField::PotentialField(PotentialWeights weights, PotentialTerms terms)
     : weights_(weights), terms_(terms) {
-  Require(
-      weights.goal >= 0 && weights.neighbour >= 0 && weights.obstacle >= 0 && weights.threat >= 0,
-      "PotentialWeights: every lambda must be >= 0");
+  Require(weights.goal >= 0 && weights.neighbour >= 0 && weights.obstacle >= 0 &&
+              weights.threat >= 0 && weights.link >= 0 && std::isfinite(weights.link),
+          "PotentialWeights: every lambda must be >= 0");
+  Require(std::isfinite(terms.link.threshold_db) && std::isfinite(terms.link.margin_db) &&
+              terms.link.margin_db >= 0,
+          "LinkTerm: need a finite threshold_db and a finite margin_db >= 0");
   const NeighbourTerm& n = terms.neighbour;
   Require(n.alpha > 0 && n.d0 > 0 && n.d1 > n.d0 && n.min_distance > 0 && n.min_distance < n.d0,
           "NeighbourTerm: need alpha > 0 and 0 < min_distance < d0 < d1");
@@ -37,6 +40,9 @@ PotentialBreakdown PotentialField::Terms(Vec2 p, const FieldInput& in) const {
   b.obstacle *= weights_.obstacle;
   for (Vec2 m : in.threats) b.threat += terms_.threat.Value(Distance(p, m) - terms_.kill_radius);
   b.threat *= weights_.threat;
+  if (LinkActive(in)) {
+    b.link = weights_.link * terms_.link.Value(p, in.link_partners, in.obstacles, *in.predictor);
+  }
   return b;
 }
 
@@ -66,6 +72,10 @@ Eigen::Vector2d PotentialField::Gradient(Eigen::Vector2d pe, const FieldInput& i
         terms_.threat.Derivative(Distance(p, m) - terms_.kill_radius) * ToEigen(Normalized(p - m));
   }
   g += weights_.threat * gm;
+  if (LinkActive(in)) {
+    g += weights_.link *
+         ToEigen(terms_.link.Gradient(p, in.link_partners, in.obstacles, *in.predictor));
+  }
   return g;
 }
 

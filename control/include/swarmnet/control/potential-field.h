@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "swarmnet/control/link-term.h"
 #include "swarmnet/control/potential-terms.h"
 #include "swarmnet/control/target.h"
 #include "swarmnet/core/geometry/obstacle.h"
@@ -30,6 +31,7 @@ struct PotentialWeights {
   double neighbour = 1.0;  // lambda_n
   double obstacle = 1.0;   // lambda_o
   double threat = 1.0;     // lambda_m
+  double link = 0.0;       // lambda_c: the communication-aware term (link-term.h); 0 = off
 };
 
 // The profiles of the four terms and the threat kill radius R_e (the threat
@@ -40,17 +42,23 @@ struct PotentialTerms {
   KhatibTerm obstacle = DefaultObstacleTerm();
   KhatibTerm threat = DefaultThreatTerm();
   double kill_radius = std::sqrt(2.0) / 2;  // R_e, paper Sec. IV
+  LinkTerm link;
 };
 
 // What the vehicle knows, as non-owning views (valid for one evaluation).
 // No target: the goal term is absent (J has only the repulsive parts).
 // Neighbours must not include the vehicle itself; a neighbour at exactly p
 // contributes no gradient (no defined direction).
+// The link term (weights.link > 0) needs link_partners (the known positions
+// of the vehicles whose links this one should keep) and a predictor; without
+// either it is absent.
 struct FieldInput {
   std::optional<Target> target;
   std::span<const Vec2> neighbours;
   std::span<const Obstacle* const> obstacles;
   std::span<const Vec2> threats;
+  std::span<const Vec2> link_partners = {};
+  const LinkQualityPredictor* predictor = nullptr;
 };
 
 // Owning storage for a FieldInput, reused slot after slot.
@@ -59,13 +67,18 @@ struct FieldInputStorage {
   std::vector<Vec2> neighbours;
   std::vector<const Obstacle*> obstacles;
   std::vector<Vec2> threats;
+  std::vector<Vec2> link_partners;
+  const LinkQualityPredictor* predictor = nullptr;
 
-  FieldInput View() const { return {target, neighbours, obstacles, threats}; }
+  FieldInput View() const {
+    return {target, neighbours, obstacles, threats, link_partners, predictor};
+  }
   void Clear() {
     target.reset();
     neighbours.clear();
     obstacles.clear();
     threats.clear();
+    link_partners.clear();
   }
 };
 
@@ -75,7 +88,8 @@ struct PotentialBreakdown {
   double neighbour = 0;
   double obstacle = 0;
   double threat = 0;
-  double Total() const { return goal + neighbour + obstacle + threat; }
+  double link = 0;
+  double Total() const { return goal + neighbour + obstacle + threat + link; }
 };
 
 class PotentialField {
@@ -92,6 +106,10 @@ class PotentialField {
   const PotentialTerms& TermParameters() const { return terms_; }
 
  private:
+  bool LinkActive(const FieldInput& in) const {
+    return weights_.link > 0 && in.predictor != nullptr && !in.link_partners.empty();
+  }
+
   PotentialWeights weights_;
   PotentialTerms terms_;
 };
