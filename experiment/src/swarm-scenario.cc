@@ -172,6 +172,21 @@ void SwarmScenario::Validate() const {
   Positive(step.gain, "controller.step.gain");
   Positive(step.max_speed, "controller.step.max_speed");
   Positive(knowledge_max_age, "controller.knowledge_max_age");
+  NonNegative(weights.link, "controller.weights.link");
+  if (!std::isfinite(terms.link.threshold_db)) {
+    Bad("controller.terms.link.threshold_db",
+        "must be a finite number, got " + std::to_string(terms.link.threshold_db));
+  }
+  NonNegative(terms.link.margin_db, "controller.terms.link.margin_db");
+  if (link_pairs != "flows" && link_pairs != "neighbours") {
+    Bad("controller.terms.link.pairs",
+        "must be one of \"flows|neighbours\", got \"" + link_pairs + "\"");
+  }
+  if (weights.link > 0 && link_pairs == "flows" && flows.empty()) {
+    Bad("controller.terms.link.pairs",
+        "\"flows\" keeps each flow's endpoints linked, but the scenario has no flows "
+        "(add [[flows]] or use \"neighbours\")");
+  }
   AtMostMaxSeconds(knowledge_max_age, "controller.knowledge_max_age");
   NonNegative(kill_check_interval, "world.kill_check_interval");
   AtMostMaxSeconds(kill_check_interval, "world.kill_check_interval");

@@ -23,6 +23,8 @@
 #include "swarmnet/swarm/swarm-controller.h"
 #include "swarmnet/wifi/channel/wifi-link-budget.h"
 #include "swarmnet/wifi/helper/wifi-helper.h"
+#include "swarmnet/wifi/phy/noise.h"
+#include "swarmnet/wifi/propagation/propagation-link-predictor.h"
 #include "swarmnet/wifi/trace/pcap-tap.h"
 
 namespace swarmnet {
@@ -43,7 +45,8 @@ struct SwarmSimulation::State {
   SwarmScenario sc;
   std::chrono::steady_clock::time_point wall0;
   SwarmResult result;
-  std::unique_ptr<WifiLinkBudget> link_budget;  // the ideal exchange's; outlives sim
+  std::unique_ptr<WifiLinkBudget> link_budget;               // the ideal exchange's; outlives sim
+  std::unique_ptr<PropagationLinkPredictor> link_predictor;  // the link term's; outlives sim
   Simulation sim;
   World world;
   std::vector<std::unique_ptr<CircularOrbitMobility>> threats;
@@ -171,6 +174,27 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   for (uint32_t i = 0; i < n; ++i) vehicles.Add(all[i]);
   ControllerHelper{}.Install(ctl, vehicles);
   ctl.SetServer(all[n], *devices[n]);
+  if (sc.weights.link > 0) {
+    // The communication-aware term predicts with the channel's own distance
+    // law and obstruction model, the PHY's frequency and its noise over the
+    // control rate's bandwidth (no shadowing draw: a vehicle cannot know it).
+    LinkPredictorConfig lp;
+    lp.chain.law = PathLossLaw::kLogDistance;
+    lp.chain.log_distance_exponent = sc.log_distance_exponent;
+    lp.chain.log_distance_reference_loss_db = sc.reference_loss_db;
+    lp.use_obstacles = sc.obstruction;
+    lp.tx_power_dbm = sc.tx_power_dbm;
+    lp.frequency_hz = devices[0]->Phy().FrequencyHz();
+    lp.noise_floor_dbm = WToDbm(devices[0]->Phy().NoiseW(*control_mode));
+    st.link_predictor = std::make_unique<PropagationLinkPredictor>(lp);
+    ctl.SetLinkPredictor(st.link_predictor.get(), sc.link_pairs == "neighbours");
+    std::vector<std::vector<uint32_t>> partners(n);
+    for (const FlowSpec& f : sc.flows) {
+      partners[f.src].push_back(f.dst);
+      partners[f.dst].push_back(f.src);
+    }
+    for (uint32_t i = 0; i < n; ++i) ctl.SetLinkPartners(i, std::move(partners[i]));
+  }
   for (const TargetChangeSpec& c : sc.target_changes) {
     ctl.ScheduleTargetChange(Seconds(c.time), Target::Disc(c.target.center, c.target.radius),
                              c.notify);

@@ -20,6 +20,7 @@ struct SwarmController::Agent {
   RandomStream rng;
   bool alive = true;
   bool arrived = false;
+  std::vector<uint32_t> link_partners;  // vehicle ids (the communication-aware term)
 };
 
 SwarmController::SwarmController(Simulation& sim, World& world, SwarmControllerConfig config,
@@ -43,9 +44,16 @@ uint32_t SwarmController::AddVehicle(Node& node, ControlledMobility& mobility, N
   const uint32_t id =
       world_.AddVehicle([m = &mobility](Time t) { return m->Position(t); }, sim_.Now());
   if (id != agents_.size()) throw std::logic_error("SwarmController: vehicle ids out of step");
-  agents_.push_back(std::make_unique<Agent>(
-      Agent{id, &node, &mobility, &device, KnowledgeBase(id, config_.knowledge),
-            GradientStepper(config_.step, config_.escape), sim_.Stream("controller", id)}));
+  agents_.push_back(std::make_unique<Agent>(Agent{id,
+                                                  &node,
+                                                  &mobility,
+                                                  &device,
+                                                  KnowledgeBase(id, config_.knowledge),
+                                                  GradientStepper(config_.step, config_.escape),
+                                                  sim_.Stream("controller", id),
+                                                  true,
+                                                  false,
+                                                  {}}));
   exchange_->AddVehicle(id, node, device);
   return id;
 }
@@ -167,6 +175,17 @@ void SwarmController::Learn(uint32_t v, std::span<const KnowledgeItem> items) {
   }
 }
 
+void SwarmController::SetLinkPredictor(const LinkQualityPredictor* predictor, bool all_neighbours) {
+  link_predictor_ = predictor;
+  link_all_neighbours_ = all_neighbours;
+}
+
+void SwarmController::SetLinkPartners(uint32_t vehicle, std::vector<uint32_t> partners) {
+  Agent& a = *agents_.at(vehicle);
+  std::erase(partners, vehicle);
+  a.link_partners = std::move(partners);
+}
+
 void SwarmController::Decide() {
   const Time now = sim_.Now();
   FieldInputStorage storage;
@@ -180,6 +199,18 @@ void SwarmController::Decide() {
     // gradient step only approaches the boundary geometrically: a vehicle
     // would never be inside.)
     if (storage.target) storage.target = Target::Point(storage.target->center);
+    if (link_predictor_ != nullptr && config_.weights.link > 0) {
+      storage.predictor = link_predictor_;
+      if (link_all_neighbours_) {
+        storage.link_partners = storage.neighbours;
+      } else {
+        for (uint32_t q : a->link_partners) {
+          if (const KnowledgeItem* it = a->kb.Find(KnowledgeKind::kVehicle, q)) {
+            storage.link_partners.push_back(it->position);
+          }
+        }
+      }
+    }
     const Vec2 p = a->mobility->Position(now);
     const StepOutcome o = a->stepper.Step(p, field_, storage.View(), world_.Area(), a->rng);
     counters_.steps_shortened += o.shortened ? 1 : 0;

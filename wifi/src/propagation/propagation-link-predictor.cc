@@ -38,7 +38,7 @@ double PropagationLinkPredictor::PathLossDb(Vec2 a, Vec2 b) const {
 
 double PropagationLinkPredictor::ObstructionDb(Vec2 a, Vec2 b,
                                                std::span<const Obstacle* const> known) const {
-  if (known.empty()) return 0;
+  if (known.empty() || !config_.use_obstacles) return 0;
   if (!cached_loss_ ||
       !std::equal(known.begin(), known.end(), cached_known_.begin(), cached_known_.end())) {
     std::vector<Obstacle> copies;

@@ -100,6 +100,9 @@ struct SwarmScenario {
   int algorithm = 1;  // 1: local sensing only, 2: collaborative (paper Algs. 1, 2)
   PotentialWeights weights{};
   PotentialTerms terms{};
+  // Whose links the communication-aware term (weights.link > 0) keeps:
+  // "flows" (each flow's other endpoint) or "neighbours" (every known vehicle).
+  std::string link_pairs = "flows";
   StepConfig step{};  // step.slot is the control slot (= snapshot length below)
   EscapeConfig escape{};
   double knowledge_max_age = 3;  // s, vehicle and threat items expire after this

@@ -31,6 +31,7 @@
 #include "swarmnet/control/potential-field.h"
 #include "swarmnet/control/world.h"
 #include "swarmnet/core/counter-fields.h"
+#include "swarmnet/core/link-quality-predictor.h"
 #include "swarmnet/core/random.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/core/traced-callback.h"
@@ -77,6 +78,15 @@ class SwarmController : public SimObject, private ExchangeHost {
   // Every vehicle starts knowing the world's current target.
   void Start();
 
+  // The communication-aware term (weights.link > 0; control/link-term.h):
+  // the predictor (not owned; must outlive the controller; nullptr: the term
+  // is off) and, per vehicle, the vehicles whose links it should keep. Each
+  // slot a vehicle uses the positions it knows of those partners (a partner
+  // it knows nothing of, or no longer, is skipped) and the obstacles it
+  // knows. `all_neighbours`: every vehicle it knows is a partner instead.
+  void SetLinkPredictor(const LinkQualityPredictor* predictor, bool all_neighbours = false);
+  void SetLinkPartners(uint32_t vehicle, std::vector<uint32_t> partners);
+
   bool Done() const { return done_; }
   uint32_t Slot() const { return slot_; }
   const KnowledgeBase& Knowledge(uint32_t vehicle) const override;
@@ -122,6 +132,8 @@ class SwarmController : public SimObject, private ExchangeHost {
   SwarmControllerConfig config_;
   std::unique_ptr<KnowledgeExchange> exchange_;
   PotentialField field_;
+  const LinkQualityPredictor* link_predictor_ = nullptr;
+  bool link_all_neighbours_ = false;
   std::vector<std::unique_ptr<Agent>> agents_;
   bool has_server_ = false;
   struct PendingUpdate {

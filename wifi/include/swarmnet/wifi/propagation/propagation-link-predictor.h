@@ -35,6 +35,7 @@ struct LinkPredictorConfig {
   double tx_height_m = 1.5;
   double rx_height_m = 1.5;
   double gradient_step_m = 0.01;  // the default central-difference gradient's step
+  bool use_obstacles = true;      // false: no obstruction term (a channel without one)
 };
 
 class PropagationLinkPredictor final : public LinkQualityPredictor {
