@@ -82,6 +82,9 @@ TEST(ScenarioFile, EveryFieldRoundTripsThroughToml) {
   s.interference = InterferenceModel::kNoDespreading;
   s.capture = CaptureModel::kMargin;
   s.capture_margin_db = 6.5;
+  s.weights.link = 250;
+  s.terms.link = {.threshold_db = -2.5, .margin_db = 4};
+  s.link_pairs = "neighbours";
   s.seed = 12345678901234ULL;
   const SwarmScenario back = ParseScenario(ToToml(s), "dump.toml");
   EXPECT_EQ(EffectiveParams(back), EffectiveParams(s));
@@ -91,6 +94,10 @@ TEST(ScenarioFile, EveryFieldRoundTripsThroughToml) {
   EXPECT_EQ(back.interference, InterferenceModel::kNoDespreading);
   EXPECT_EQ(back.capture, CaptureModel::kMargin);
   EXPECT_EQ(back.capture_margin_db, 6.5);
+  EXPECT_EQ(back.weights.link, 250);
+  EXPECT_EQ(back.terms.link.threshold_db, -2.5);
+  EXPECT_EQ(back.terms.link.margin_db, 4);
+  EXPECT_EQ(back.link_pairs, "neighbours");
 }
 
 TEST(ScenarioFile, EffectiveParamsListsEveryDocumentedKey) {
