@@ -14,6 +14,44 @@ Vec2 ClippedGradientStep(Vec2 p, Vec2 grad, double gain, double max_step) {
   return p + d;
 }
 
+Vec2 ProximalStep(Vec2 p, const PotentialField& field, const FieldInput& in, double gain,
+                  double max_step, int iterations, double tolerance, int backtracking_iterations) {
+  const double inv2a = 0.5 / gain;
+  auto phi = [&](Vec2 q) { return field.Value(q, in) + inv2a * Dot(q - p, q - p); };
+  // Projection on the reachable disc around p.
+  auto project = [&](Vec2 q) {
+    const Vec2 d = q - p;
+    const double len = Norm(d);
+    return len > max_step ? p + d * (max_step / len) : q;
+  };
+  Vec2 q = p;
+  double phi_q = field.Value(p, in);
+  double b = gain;  // first iterate: p - gain grad J(p), clipped
+  for (int k = 0; k < iterations; ++k) {
+    const Vec2 g = field.Gradient(q, in) + (q - p) * (2 * inv2a);
+    bool found = false;
+    Vec2 c = q;
+    double phi_c = phi_q;
+    for (int i = 0; i <= backtracking_iterations; ++i, b *= 0.5) {
+      c = project(q - b * g);
+      const Vec2 dq = c - q;
+      phi_c = phi(c);
+      if (phi_c <= phi_q + Dot(g, dq) + Dot(dq, dq) / (2 * b)) {
+        found = true;
+        break;
+      }
+    }
+    if (!found) break;
+    const double moved = Distance(c, q);
+    if (phi_c > phi_q) break;  // rounding only: never let Phi rise
+    q = c;
+    phi_q = phi_c;
+    if (moved < tolerance) break;
+    b = std::min(2 * b, gain);  // let the step grow back after a cut
+  }
+  return q;
+}
+
 namespace {
 
 bool Admissible(Vec2 from, Vec2 q, const Rect& area, std::span<const Obstacle* const> obstacles,
@@ -52,10 +90,13 @@ GradientStepper::GradientStepper(StepConfig step, EscapeConfig escape)
     : step_(step), escape_(escape) {
   if (!(step.gain > 0) || !(step.max_speed > 0) || step.slot <= Time{} ||
       !(step.min_clearance >= 0) || step.bisection_iterations < 1 ||
-      !(step.armijo_c > 0 && step.armijo_c < 1) || step.backtracking_iterations < 0) {
+      !(step.armijo_c > 0 && step.armijo_c < 1) || step.backtracking_iterations < 0 ||
+      step.proximal_iterations < 1 || !(step.proximal_tolerance > 0) ||
+      !ParseEnum<StepMethod>(EnumToString(step.method))) {
     throw std::invalid_argument(
         "StepConfig: need gain > 0, max_speed > 0, slot > 0, min_clearance >= 0, "
-        "bisection_iterations >= 1, 0 < armijo_c < 1, backtracking_iterations >= 0");
+        "bisection_iterations >= 1, 0 < armijo_c < 1, backtracking_iterations >= 0, "
+        "proximal_iterations >= 1, proximal_tolerance > 0, method gradient or proximal");
   }
   if (escape.enabled &&
       (escape.window_slots < 1 || !(escape.min_progress > 0) || !(escape.goal_tolerance >= 0) ||
@@ -100,7 +141,23 @@ StepOutcome GradientStepper::Step(Vec2 p, const PotentialField& field, const Fie
     }
   }
   const Vec2 grad = field.Gradient(p, in);
-  const Vec2 proposal = ClippedGradientStep(p, grad, step_.gain, step_.MaxStep());
+  const Vec2 explicit_proposal = ClippedGradientStep(p, grad, step_.gain, step_.MaxStep());
+  if (step_.method == StepMethod::kProximal) {
+    const Vec2 proposal =
+        ProximalStep(p, field, in, step_.gain, step_.MaxStep(), step_.proximal_iterations,
+                     step_.proximal_tolerance, step_.backtracking_iterations);
+    const GuardedMoveResult g = GuardedMove(p, proposal, area, in.obstacles, step_.min_clearance,
+                                            step_.bisection_iterations);
+    // Accepted only if the guarded point still lowers J (the proximal
+    // minimiser does by construction; a guard cut, e.g. before a thin wall
+    // an iterate jumped over, may not). Otherwise the explicit step below,
+    // so the vehicle never does worse than the gradient method would.
+    if (g.position != p && field.Value(g.position, in) < field.Value(p, in)) {
+      return {
+          .position = g.position, .shortened = g.shortened, .escaping = false, .accepted = false};
+    }
+  }
+  const Vec2& proposal = explicit_proposal;
   const GuardedMoveResult g =
       GuardedMove(p, proposal, area, in.obstacles, step_.min_clearance, step_.bisection_iterations);
   // Armijo backtracking along the guarded move d: every point of [p, p + d]

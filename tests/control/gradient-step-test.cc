@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
+#include "swarmnet/control/path-metrics.h"
 #include "swarmnet/core/random.h"
 
 namespace swarmnet {
@@ -94,20 +97,23 @@ struct DriveResult {
   int steps = 0;
   int escapes = 0;
   Vec2 final_position;
+  std::vector<Vec2> path;     // start and the position after every step
+  double min_distance = 1e9;  // to the obstacle boundary, over the steps
 };
 
 // Drives a vehicle from `start` towards `target` with one circular obstacle
 // in the way, checking on every step that it neither ends inside nor crosses
 // the obstacle.
 DriveResult DriveAroundObstacle(Vec2 start, const Obstacle& obstacle, Target target,
-                                EscapeConfig esc, uint64_t seed) {
+                                EscapeConfig esc, uint64_t seed, StepConfig step = {}) {
   const Obstacle* op = &obstacle;
   const FieldInput in{target, {}, {&op, 1}, {}};
   const PotentialField field;
-  GradientStepper stepper({}, esc);
+  GradientStepper stepper(step, esc);
   RandomStream rng(seed, 1, "escape");
   DriveResult run;
   Vec2 p = start;
+  run.path.push_back(p);
   for (; run.steps < 400; ++run.steps) {
     if (target.Distance(p) <= 1.0) {
       run.reached = true;
@@ -119,6 +125,8 @@ DriveResult DriveAroundObstacle(Vec2 start, const Obstacle& obstacle, Target tar
     EXPECT_TRUE(kArea.Contains(o.position));
     run.escapes += o.escaping ? 1 : 0;
     p = o.position;
+    run.path.push_back(p);
+    run.min_distance = std::min(run.min_distance, obstacle.SignedDistance(p));
   }
   run.final_position = p;
   return run;
@@ -178,6 +186,74 @@ TEST(GradientStepper, OffAxisApproachSlidesAroundWithoutEscape) {
   EXPECT_LT(run.steps, 60);
 }
 
+// Issue #15: beside an obstacle the explicit step overshoots the contour
+// every slot (a zigzag); the proximal (implicit) step follows it. Same
+// start, obstacle and target as the off-axis test above.
+TEST(GradientStepper, ExplicitStepZigzagsAlongTheContour) {
+  const Obstacle o = Obstacle::Circle({20, 20}, 3);
+  const DriveResult run = DriveAroundObstacle({5, 21}, o, Target::Point({35, 20}), {}, 1);
+  ASSERT_TRUE(run.reached);
+  const PathMetrics m = ComputePathMetrics(run.path);
+  // Measured: the path swings in and out of the contour once a slot or so.
+  EXPECT_GT(m.reversals, 5u);
+  EXPECT_GT(m.ReversalsPerMetre(), 0.15);
+}
+
+TEST(GradientStepper, ProximalStepFollowsTheContourSmoothly) {
+  const Obstacle o = Obstacle::Circle({20, 20}, 3);
+  const StepConfig prox{.method = StepMethod::kProximal};
+  for (double y0 : {21.0, 22.0, 18.5}) {
+    const DriveResult run = DriveAroundObstacle({5, y0}, o, Target::Point({35, 20}), {}, 1, prox);
+    ASSERT_TRUE(run.reached) << y0;  // DriveAroundObstacle checks entering/crossing every step
+    EXPECT_EQ(run.escapes, 0);
+    EXPECT_GT(run.min_distance, 0.05) << y0;
+    const PathMetrics m = ComputePathMetrics(run.path);
+    EXPECT_LE(m.ReversalsPerMetre(), 0.05) << y0 << ": " << m.reversals << " in " << m.length;
+    // Not a detour: at most the straight 30 m plus half the circumference.
+    EXPECT_LT(m.length, 30 + std::numbers::pi * 4) << y0;
+  }
+}
+
+TEST(GradientStepper, ProximalStepIsDeterministicAndKeepsTheEscape) {
+  const Obstacle o = Obstacle::Circle({20, 20}, 3);
+  const StepConfig prox{.method = StepMethod::kProximal};
+  const DriveResult a = DriveAroundObstacle({5, 21.3}, o, Target::Point({35, 20}), {}, 1, prox);
+  const DriveResult b = DriveAroundObstacle({5, 21.3}, o, Target::Point({35, 20}), {}, 1, prox);
+  EXPECT_EQ(a.path, b.path);
+  // Head on: the proximal step has no sideways component either (a saddle);
+  // the escape still gets the vehicle around.
+  int reached = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    const DriveResult run =
+        DriveAroundObstacle({5, 20}, o, Target::Point({35, 20}), {.enabled = true}, seed, prox);
+    reached += run.reached ? 1 : 0;
+  }
+  EXPECT_EQ(reached, 10);
+}
+
+TEST(ProximalStep, FirstIterateIsTheClippedGradientStepAndTheLimitIsBackwardEuler) {
+  const PotentialField field;  // goal only
+  const Target target = Target::Point({10, 10});
+  const FieldInput in{target, {}, {}, {}};
+  // Far: one iteration = the explicit clipped step.
+  const Vec2 far{0, 0};
+  const Vec2 one = ProximalStep(far, field, in, 0.25, 1, 1, 1e-9);
+  const Vec2 explicit_step = ClippedGradientStep(far, field.Gradient(far, in), 0.25, 1);
+  EXPECT_NEAR(one.x, explicit_step.x, 1e-12);
+  EXPECT_NEAR(one.y, explicit_step.y, 1e-12);
+  // Near (unclipped): backward Euler of dp/dt = -alpha 2 (p - c) over one
+  // slot, p+ - c = (p - c) / (1 + 2 alpha); the explicit step gives (p - c) / 2.
+  const Vec2 near{10.9, 10};
+  const Vec2 q = ProximalStep(near, field, in, 0.25, 1, 200, 1e-12);
+  EXPECT_NEAR(q.x, 10 + 0.9 / 1.5, 1e-6);
+  EXPECT_NEAR(q.y, 10, 1e-9);
+  // Clipped: the minimiser of the goal term on the unit disc is the point
+  // 1 m straight toward the target.
+  const Vec2 c = ProximalStep(far, field, in, 0.25, 1, 200, 1e-12);
+  EXPECT_NEAR(c.x, std::sqrt(0.5), 1e-6);
+  EXPECT_NEAR(c.y, std::sqrt(0.5), 1e-6);
+}
+
 TEST(GradientStepper, TwoVehiclesWithOnlyNeighbourTermsSettleAtD0) {
   const PotentialField field({.goal = 0, .neighbour = 1, .obstacle = 0, .threat = 0});
   const double d0 = field.TermParameters().neighbour.d0;
@@ -202,6 +278,9 @@ TEST(GradientStepper, TemperatureScheduleAndValidation) {
   EXPECT_DOUBLE_EQ(s.Temperature(1), 3 / std::log(2.0));
   EXPECT_DOUBLE_EQ(s.Temperature(9), 3 / std::log(10.0));
   EXPECT_THROW(GradientStepper({.gain = 0}), std::invalid_argument);
+  EXPECT_THROW(GradientStepper({.proximal_iterations = 0}), std::invalid_argument);
+  EXPECT_THROW(GradientStepper({.proximal_tolerance = 0}), std::invalid_argument);
+  EXPECT_THROW(GradientStepper({.method = static_cast<StepMethod>(7)}), std::invalid_argument);
   EXPECT_THROW(GradientStepper({}, {.enabled = true, .window_slots = 0}), std::invalid_argument);
 }
 

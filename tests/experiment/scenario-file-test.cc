@@ -83,8 +83,14 @@ TEST(ScenarioFile, EveryFieldRoundTripsThroughToml) {
   s.capture = CaptureModel::kMargin;
   s.capture_margin_db = 6.5;
   s.seed = 12345678901234ULL;
+  s.step.method = StepMethod::kProximal;
+  s.step.proximal_iterations = 17;
+  s.step.proximal_tolerance = 1e-7;
   const SwarmScenario back = ParseScenario(ToToml(s), "dump.toml");
   EXPECT_EQ(EffectiveParams(back), EffectiveParams(s));
+  EXPECT_EQ(back.step.method, StepMethod::kProximal);
+  EXPECT_EQ(back.step.proximal_iterations, 17);
+  EXPECT_EQ(back.step.proximal_tolerance, 1e-7);
   EXPECT_EQ(back.dsr.request_period, MilliSeconds(123));
   EXPECT_EQ(back.threats[0].phase, std::numbers::pi / 3);  // exact: shortest round-trip digits
   EXPECT_EQ(back.obstacles.back().vertices.size(), 3u);

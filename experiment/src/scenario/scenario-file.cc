@@ -34,7 +34,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using Ref =
     std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*, std::string*,
                  Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*, ExchangeMode*,
-                 WifiStandard*, FaultKind*, InterferenceModel*, CaptureModel*>;
+                 WifiStandard*, FaultKind*, InterferenceModel*, CaptureModel*, StepMethod*>;
 
 // Allowed interval of a number (closed unless *_open).
 struct Range {
@@ -106,6 +106,15 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
        "influence distance beyond the kill radius [m]"},
       {"controller.terms.threat.min_distance", SN_REF(S, s.terms.threat.min_distance), kPositive,
        "tangent continuation below this [m]"},
+      {"controller.step.method", SN_REF(S, s.step.method), kAny,
+       "how a slot's move is chosen: gradient (explicit step) or proximal (implicit step, "
+       "smooth along obstacle contours; docs/models/contour-following.md)"},
+      {"controller.step.proximal_iterations",
+       SN_REF(S, s.step.proximal_iterations),
+       {1, 10000},
+       "proximal: projected-gradient iterations per slot at most"},
+      {"controller.step.proximal_tolerance", SN_REF(S, s.step.proximal_tolerance), kPositive,
+       "proximal: iterations stop once one moves less than this [m]"},
       {"controller.step.gain", SN_REF(S, s.step.gain), kPositive,
        "alpha of p* = p - alpha grad J [m^2]"},
       {"controller.step.max_speed", SN_REF(S, s.step.max_speed), kPositive, "v_max [m/s]"},

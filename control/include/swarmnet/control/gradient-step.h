@@ -30,11 +30,13 @@
 // terms; far from the target the clip, not alpha, sets the speed.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <span>
 
 #include "swarmnet/control/potential-field.h"
+#include "swarmnet/core/enum-names.h"
 #include "swarmnet/core/geometry/obstacle.h"
 #include "swarmnet/core/geometry/rect.h"
 #include "swarmnet/core/geometry/vec2.h"
@@ -43,7 +45,28 @@
 
 namespace swarmnet {
 
+// How a gradient slot picks its proposal p' (step 1 above); steps 2 and 3
+// are the same for both.
+//  - kGradient: the explicit step p' = p - alpha grad J(p), clipped (the
+//    forward-Euler step of the gradient flow dp/dt = -alpha grad J).
+//  - kProximal: the implicit (backward-Euler) step of the same flow,
+//    p' = argmin over |q - p| <= v_max dt of J(q) + |q - p|^2 / (2 alpha),
+//    found by projected gradient iterations started at p (the first iterate
+//    is kGradient's proposal). Beside an obstacle the flow is stiff (the
+//    Khatib term's curvature across the contour is far above 1/alpha) and
+//    the explicit step overshoots the contour every slot: the zigzag of
+//    issue #15. The implicit step is stable for any curvature of a convex
+//    part of J, so it follows the contour; J itself is unchanged.
+//    docs/models/contour-following.md has the reasoning and the numbers.
+enum class StepMethod : uint8_t { kGradient, kProximal };
+template <>
+struct EnumNames<StepMethod> {
+  static constexpr std::array<EnumName<StepMethod>, 2> kTable{
+      {{StepMethod::kGradient, "gradient"}, {StepMethod::kProximal, "proximal"}}};
+};
+
 struct StepConfig {
+  StepMethod method = StepMethod::kGradient;
   double gain = 0.25;      // alpha [m^2 per unit of J]: see the stability note above
   double max_speed = 1.0;  // v_max [m/s]
   Time slot = Seconds(1);  // dt: one control slot (the paper's snapshot)
@@ -53,6 +76,10 @@ struct StepConfig {
   int bisection_iterations = 40;     // guard precision: max_step / 2^40
   double armijo_c = 1e-4;            // sufficient-decrease constant (Nocedal & Wright's choice)
   int backtracking_iterations = 30;  // halvings before the vehicle stays put
+  // kProximal: at most this many projected-gradient iterations per slot;
+  // they stop earlier once an iteration moves less than proximal_tolerance [m].
+  int proximal_iterations = 50;
+  double proximal_tolerance = 1e-6;
 
   double MaxStep() const { return max_speed * slot.Seconds(); }
 };
@@ -71,6 +98,17 @@ struct EscapeConfig {
 
 // p - gain * grad, with the displacement clipped to max_step.
 Vec2 ClippedGradientStep(Vec2 p, Vec2 grad, double gain, double max_step);
+
+// kProximal's proposal: an approximate minimiser of
+// Phi(q) = J(q) + |q - p|^2 / (2 gain) over the disc |q - p| <= max_step,
+// by projected gradient descent from q = p with backtracking (the step b is
+// halved until Phi(q+) <= Phi(q) + grad Phi . (q+ - q) + |q+ - q|^2 / (2 b),
+// the standard sufficient-decrease test of the projected gradient method).
+// Phi never increases, so J(result) <= J(p) - |result - p|^2 / (2 gain).
+// Obstacles are not checked here: the caller guards the result.
+Vec2 ProximalStep(Vec2 p, const PotentialField& field, const FieldInput& in, double gain,
+                  double max_step, int iterations, double tolerance,
+                  int backtracking_iterations = 30);
 
 struct GuardedMoveResult {
   Vec2 position;
