@@ -12,8 +12,9 @@
 // curvature [rad/m], mission time (the simulated time at which the run ended:
 // every alive vehicle in the target, or the time limit) [s], the smallest
 // distance of any vehicle to any obstacle boundary at a snapshot [m], and the
-// number of vehicles that reached the target. --paths writes the positions
-// (x y per line, a blank line between vehicles) for gnuplot.
+// number of vehicles that reached the target. --paths writes the last run's
+// obstacles ("# circle x y r" / "# polygon x y x y ...") and positions (x y
+// per line, one gnuplot data block per vehicle) for a picture.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -87,6 +88,15 @@ int main(int argc, char** argv) {
     if (!paths.empty() && run + 1 == first_run + runs) {
       std::ofstream out(paths);
       if (!out) return fail("cannot write --paths " + paths);
+      for (const ObstacleSpec& o : sc.obstacles) {
+        if (o.vertices.empty()) {
+          out << "# circle " << o.center.x << ' ' << o.center.y << ' ' << o.radius << '\n';
+        } else {
+          out << "# polygon";
+          for (Vec2 v : o.vertices) out << ' ' << v.x << ' ' << v.y;
+          out << '\n';
+        }
+      }
       for (const auto& [node, pts] : path) {
         out << "# vehicle " << node << '\n';
         for (Vec2 q : pts) out << q.x << ' ' << q.y << '\n';

@@ -3,6 +3,8 @@
 //
 //  1. Clip: the displacement is at most v_max * dt (the vehicle's speed
 //     bound over one slot); the direction of -grad J is kept.
+//     (StepMethod::kProximal replaces this proposal by the implicit step,
+//     see StepMethod below; steps 2 and 3 apply to it as well.)
 //  2. Guard: the straight move p -> p* must not enter or cross any obstacle
 //     and must stay in the area. If it would, the move is shortened along the
 //     same segment (bisection on the fraction travelled; see GuardedMove).
