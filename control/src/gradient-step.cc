@@ -150,8 +150,8 @@ StepOutcome GradientStepper::Step(Vec2 p, const PotentialField& field, const Fie
                                             step_.bisection_iterations);
     // Accepted only if the guarded point still lowers J (the proximal
     // minimiser does by construction; a guard cut, e.g. before a thin wall
-    // an iterate jumped over, may not). Otherwise the explicit step below,
-    // so the vehicle never does worse than the gradient method would.
+    // an iterate jumped over, may not). Otherwise the explicit step below
+    // with its Armijo test, so J never rises on a gradient slot either way.
     if (g.position != p && field.Value(g.position, in) < field.Value(p, in)) {
       return {
           .position = g.position, .shortened = g.shortened, .escaping = false, .accepted = false};

@@ -231,6 +231,27 @@ TEST(GradientStepper, ProximalStepIsDeterministicAndKeepsTheEscape) {
   EXPECT_EQ(reached, 10);
 }
 
+TEST(GradientStepper, ProximalStepNeverCrossesAThinWall) {
+  // A 0.2 m wall 0.6 m ahead, target 1 m behind it: the reachable disc
+  // reaches past the wall, where J is lower, so the guard (or the explicit
+  // fallback) must stop every move short of it.
+  const Obstacle wall = Obstacle::Polygon({{10.6, 15}, {10.8, 15}, {10.8, 25}, {10.6, 25}});
+  const Obstacle* w = &wall;
+  const FieldInput in{Target::Point({11.8, 20.3}), {}, {&w, 1}, {}};
+  const PotentialField field;
+  GradientStepper stepper({.method = StepMethod::kProximal});
+  RandomStream rng(1, 1, "wall");
+  Vec2 p{10, 20};
+  for (int i = 0; i < 60; ++i) {
+    const StepOutcome o = stepper.Step(p, field, in, kArea, rng);
+    ASSERT_FALSE(wall.Intersects({p, o.position})) << i;
+    ASSERT_FALSE(wall.Contains(o.position)) << i;
+    EXPECT_LE(field.Value(o.position, in), field.Value(p, in)) << i;
+    p = o.position;
+  }
+  EXPECT_LT(p.x, 10.6);
+}
+
 TEST(ProximalStep, FirstIterateIsTheClippedGradientStepAndTheLimitIsBackwardEuler) {
   const PotentialField field;  // goal only
   const Target target = Target::Point({10, 10});
