@@ -19,7 +19,7 @@ else()
 endif()
 
 swarmnet_module(experiment DEPS swarmnet::swarm swarmnet::wifi SQLite::SQLite3
-  PRIVATE_DEPS tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Eigen3::Eigen Boost::headers)
 # Internal headers (schema, MPI protocol, TOML helpers) live beside the sources.
 target_include_directories(swarmnet_experiment PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(swarmnet_experiment PRIVATE SWARMNET_VERSION="${PROJECT_VERSION}")

@@ -179,6 +179,16 @@ void SwarmScenario::Validate() const {
   if (!(ideal_min_success > 0 && ideal_min_success <= 1)) {
     Bad("exchange.ideal_min_success", "must be in (0, 1]");
   }
+  if (!(connectivity.link_threshold > 0 && connectivity.link_threshold <= 1)) {
+    Bad("connectivity.link_threshold", "must be in (0, 1]");
+  }
+  if (connectivity.frame_bytes < 14 || connectivity.frame_bytes > 2346) {
+    Bad("connectivity.frame_bytes",
+        "must be in [14, 2346] (an ACK-size MPDU to the 802.11 maximum)");
+  }
+  if (connectivity.max_eigen_nodes < 2 || connectivity.max_eigen_nodes > 20000) {
+    Bad("connectivity.max_eigen_nodes", "must be in [2, 20000]");
+  }
   Positive(snapshot, "run.snapshot");
   AtMostMaxSeconds(snapshot, "run.snapshot");
   Positive(duration, "run.duration");

@@ -7,10 +7,13 @@
 #include <chrono>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <unordered_map>
 
 #include "swarmnet/control/world.h"
 #include "swarmnet/core/fault/fault-injector.h"
 #include "swarmnet/core/simulation.h"
+#include "swarmnet/experiment/connectivity/connectivity-monitor.h"
 #include "swarmnet/mobility/circular-orbit-mobility.h"
 #include "swarmnet/mobility/mobility-helper.h"
 #include "swarmnet/routing/apps/flow-helper.h"
@@ -44,6 +47,8 @@ struct SwarmSimulation::State {
   std::chrono::steady_clock::time_point wall0;
   SwarmResult result;
   std::unique_ptr<WifiLinkBudget> link_budget;  // the ideal exchange's; outlives sim
+  std::unique_ptr<WifiLinkBudget> connectivity_budget;
+  std::unique_ptr<ConnectivityMonitor> connectivity;
   Simulation sim;
   World world;
   std::vector<std::unique_ptr<CircularOrbitMobility>> threats;
@@ -67,6 +72,7 @@ struct SwarmSimulation::State {
 SwarmSimulation::~SwarmSimulation() = default;
 Simulation& SwarmSimulation::Sim() { return state_->sim; }
 SwarmController& SwarmSimulation::Controller() { return *state_->ctl; }
+ConnectivityMonitor* SwarmSimulation::Connectivity() { return state_->connectivity.get(); }
 
 SwarmResult RunSwarmScenario(const SwarmScenario& sc, const SwarmProgress& progress) {
   return SwarmSimulation(sc).Run(progress);
@@ -193,6 +199,59 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   ctl.target_updated.Connect([&result, &sim](uint32_t v, uint32_t) {
     result.vehicle_events.push_back({v, sim.Now().Seconds(), "target_updated"});
   });
+
+  // --- connectivity: the link graph and the routes in use, read at each
+  // slot start (after the trajectory point); reads state only ---
+  if (sc.connectivity.enabled) {
+    st.connectivity_budget = std::make_unique<WifiLinkBudget>(*control_mode);
+    ConnectivityMonitorConfig mc;
+    mc.link_threshold = sc.connectivity.link_threshold;
+    mc.frame_bytes = sc.connectivity.frame_bytes;
+    mc.record_links = sc.connectivity.record_links;
+    mc.max_eigen_nodes = sc.connectivity.max_eigen_nodes;
+    st.connectivity = std::make_unique<ConnectivityMonitor>(sim, *st.connectivity_budget, mc);
+    ConnectivityMonitor& mon = *st.connectivity;
+    for (uint32_t i = 0; i < n; ++i) mon.Add(i, *devices[i], *mobility[i]);
+    mon.Add(n, *devices[n], all[n].Get<MobilityModel>());
+    mon.SetActive([&ctl, n](uint32_t node) { return node >= n || ctl.Alive(node); });
+    std::unordered_map<uint32_t, uint32_t> node_of_address;
+    const InternetStackHelper stack;
+    for (uint32_t i = 0; i <= n; ++i) node_of_address[stack.AddressOf(i).ToUint32()] = i;
+    ctl.slot_begin.Connect([&st, &result, &mon, node_of_address, stack](uint32_t k, Time t) {
+      const ConnectivitySnapshot snap = mon.Measure(k);
+      const GraphMetrics& m = snap.metrics;
+      const int ki = static_cast<int>(k);
+      result.connectivity.push_back({ki, snap.t_s, static_cast<int>(m.nodes),
+                                     static_cast<int>(m.links), static_cast<int>(m.components),
+                                     static_cast<int>(m.largest_component), m.lambda2,
+                                     m.lambda2_weighted, static_cast<int>(m.bridges.size()),
+                                     static_cast<int>(m.articulation_points.size())});
+      for (const LinkRow& l : snap.links) {
+        result.link_snapshots.push_back({ki, static_cast<int>(l.a), static_cast<int>(l.b),
+                                         l.success_ab, l.success_ba, l.snr_ab_db, l.snr_ba_db,
+                                         l.path_loss_db, l.obstruction_db, l.linked, l.bridge});
+      }
+      for (uint32_t v : snap.articulation_nodes) {
+        result.articulation_points.push_back({ki, static_cast<int>(v)});
+      }
+      // The route each flow's source would use now: its cache's best
+      // unexpired route to the destination (Peek: not counted as a use).
+      for (const FlowSpec& f : st.sc.flows) {
+        const DsrRouting& source = DsrHelper::Get(st.all[f.src]);
+        const std::optional<DsrRoute> route = source.Cache().Peek(stack.AddressOf(f.dst), t);
+        results::RouteSnapshotRow row{static_cast<int>(f.id), ki, -1, ""};
+        if (route) {
+          row.hops = static_cast<int>(route->size()) - 1;
+          for (size_t h = 0; h < route->size(); ++h) {
+            const auto it = node_of_address.find((*route)[h].ToUint32());
+            row.path += (h ? " " : "") + (it == node_of_address.end() ? std::string("?")
+                                                                      : std::to_string(it->second));
+          }
+        }
+        result.route_snapshots.push_back(std::move(row));
+      }
+    });
+  }
 
   // --- traffic ---
   FlowMonitor& monitor =

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -48,6 +49,14 @@ const std::map<std::string, std::vector<std::string>>& ExpectedColumns() {
       {"faults",
        {"run_id", "rule", "kind", "node", "tx", "rx", "start_s", "end_s", "probability", "bits",
         "ber", "above_fcs", "matched", "dropped", "corrupted", "bits_flipped", "downs", "ups"}},
+      {"link_snapshots",
+       {"run_id", "snapshot", "a", "b", "success_ab", "success_ba", "snr_ab_db", "snr_ba_db",
+        "path_loss_db", "obstruction_db", "linked", "bridge"}},
+      {"connectivity",
+       {"run_id", "snapshot", "t_s", "nodes", "links", "components", "largest_component", "lambda2",
+        "lambda2_weighted", "bridges", "articulation_points"}},
+      {"articulation_points", {"run_id", "snapshot", "node"}},
+      {"route_snapshots", {"run_id", "flow_id", "snapshot", "hops", "path"}},
   };
   return columns;
 }
@@ -358,19 +367,87 @@ TEST(ResultsDbFaults, AVersion1FileIsMigratedOnOpen) {
     RunRecord r;
     r.scenario = "from version 1";
     old_run = db.WriteRun(r, "sw", "k1");
-    // Make it what version 1 wrote: no faults table, version 1.
+    // Make it what version 1 wrote: no faults table (nor version 3's), version 1.
     db.Connection().Exec("DROP TABLE faults");
+    for (const char* t :
+         {"link_snapshots", "connectivity", "articulation_points", "route_snapshots"}) {
+      db.Connection().Exec(std::string("DROP TABLE ") + t);
+    }
     db.Connection().Exec("UPDATE meta SET value = '1' WHERE key = 'schema_version'");
     db.Connection().Exec("PRAGMA user_version = 1");
   }
   ResultsDb db(path.str(), kVersion);
-  EXPECT_EQ(db.SchemaVersion(), 2);
+  EXPECT_EQ(db.SchemaVersion(), kSchemaVersion);
   SqliteStatement meta(db.Connection(), "SELECT value FROM meta WHERE key = 'schema_version'");
   ASSERT_TRUE(meta.Step());
-  EXPECT_EQ(meta.Text(0), "2");
+  EXPECT_EQ(meta.Text(0), std::to_string(kSchemaVersion));
   EXPECT_EQ(db.ReadRun(old_run).scenario, "from version 1");
   EXPECT_EQ(db.CompletedKeys("sw"), std::set<std::string>{"k1"});
   const RunRecord r = WithFaults();
+  EXPECT_TRUE(SameRecord(db.ReadRun(db.WriteRun(r, "", "")), r));
+}
+
+RunRecord WithConnectivity() {
+  RunRecord r;
+  r.scenario = "graph";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.connectivity.push_back({0, 0.0, 4, 3, 1, 4, 0.5857864376, 0.41, 3, 2});
+  r.connectivity.push_back({1, 1.0, 4, 1, 3, 2, 0, 0, 1, 0});
+  r.connectivity.push_back({2, 2.0, 2000, 5000, 1, 2000, nan, nan, 0, 0});
+  r.link_snapshots.push_back({0, 0, 1, 0.99, 0.98, 20.5, 20.1, 70.2, 0, true, true});
+  r.link_snapshots.push_back({0, 1, 3, 0.2, 0.0, 3.1, -1.5, 80.0, 12.5, false, false});
+  r.articulation_points.push_back({0, 1});
+  r.articulation_points.push_back({0, 2});
+  r.route_snapshots.push_back({0, 0, 2, "0 1 4"});
+  r.route_snapshots.push_back({0, 1, -1, ""});
+  return r;
+}
+
+TEST(ResultsDbConnectivity, RowsRoundTripWithNullForNoRouteAndNoLambda2) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), kVersion);
+  const RunRecord r = WithConnectivity();
+  const int64_t id = db.WriteRun(r, "", "");
+  EXPECT_TRUE(SameRecord(db.ReadRun(id), r));
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM connectivity WHERE lambda2 IS NULL"), 1);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM route_snapshots WHERE hops IS NULL AND path = ''"), 1);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM link_snapshots WHERE bridge = 1 AND a = 0 AND b = 1"),
+            1);
+  EXPECT_TRUE(SameRecord(RunRecordFromJson(ToJson(r)), r));
+  // A different route is a different record.
+  RunRecord other = r;
+  other.route_snapshots[0].path = "0 2 4";
+  EXPECT_FALSE(SameRecord(other, r));
+}
+
+TEST(ResultsDbConnectivity, ALinkRowNeedsAOrderedPair) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), kVersion);
+  RunRecord r = WithConnectivity();
+  r.link_snapshots[0].a = 5;  // 5 > b = 1
+  EXPECT_THROW(db.WriteRun(r, "", ""), std::runtime_error);
+}
+
+TEST(ResultsDbConnectivity, AVersion2FileIsMigratedOnOpen) {
+  TempPath path(".db");
+  int64_t old_run = 0;
+  {
+    ResultsDb db(path.str(), kVersion);
+    old_run = db.WriteRun(WithFaults(), "sw", "k2");
+    // Make it what version 2 wrote: no connectivity tables, version 2.
+    for (const char* t :
+         {"link_snapshots", "connectivity", "articulation_points", "route_snapshots"}) {
+      db.Connection().Exec(std::string("DROP TABLE ") + t);
+    }
+    db.Connection().Exec("UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+    db.Connection().Exec("PRAGMA user_version = 2");
+  }
+  ResultsDb db(path.str(), kVersion);
+  EXPECT_EQ(db.SchemaVersion(), 3);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM meta WHERE key = 'schema_version' AND value = '3'"), 1);
+  EXPECT_TRUE(SameRecord(db.ReadRun(old_run), WithFaults()));
+  EXPECT_EQ(db.CompletedKeys("sw"), std::set<std::string>{"k2"});
+  const RunRecord r = WithConnectivity();
   EXPECT_TRUE(SameRecord(db.ReadRun(db.WriteRun(r, "", "")), r));
 }
 

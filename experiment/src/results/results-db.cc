@@ -236,6 +236,68 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Run();
   }
 
+  // Schema version 3: the link graph per snapshot; a run without
+  // connectivity.enabled has no rows here.
+  if (!r.connectivity.empty()) {
+    SqliteStatement conn(db_,
+                         "INSERT INTO connectivity (run_id, snapshot, t_s, nodes, links, "
+                         "components, largest_component, lambda2, lambda2_weighted, bridges, "
+                         "articulation_points) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, "
+                         "?11)");
+    for (const auto& c : r.connectivity)
+      conn.Bind(1, id)
+          .Bind(2, int64_t{c.snapshot})
+          .Bind(3, c.t_s)
+          .Bind(4, int64_t{c.nodes})
+          .Bind(5, int64_t{c.links})
+          .Bind(6, int64_t{c.components})
+          .Bind(7, int64_t{c.largest_component})
+          .Bind(8, c.lambda2)
+          .Bind(9, c.lambda2_weighted)
+          .Bind(10, int64_t{c.bridges})
+          .Bind(11, int64_t{c.articulation_points})
+          .Run();
+  }
+  if (!r.link_snapshots.empty()) {
+    SqliteStatement link(db_,
+                         "INSERT INTO link_snapshots (run_id, snapshot, a, b, success_ab, "
+                         "success_ba, snr_ab_db, snr_ba_db, path_loss_db, obstruction_db, linked, "
+                         "bridge) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
+    for (const auto& l : r.link_snapshots)
+      link.Bind(1, id)
+          .Bind(2, int64_t{l.snapshot})
+          .Bind(3, int64_t{l.a})
+          .Bind(4, int64_t{l.b})
+          .Bind(5, l.success_ab)
+          .Bind(6, l.success_ba)
+          .Bind(7, l.snr_ab_db)
+          .Bind(8, l.snr_ba_db)
+          .Bind(9, l.path_loss_db)
+          .Bind(10, l.obstruction_db)
+          .Bind(11, int64_t{l.linked ? 1 : 0})
+          .Bind(12, int64_t{l.bridge ? 1 : 0})
+          .Run();
+  }
+  if (!r.articulation_points.empty()) {
+    SqliteStatement point(
+        db_, "INSERT INTO articulation_points (run_id, snapshot, node) VALUES (?1, ?2, ?3)");
+    for (const auto& a : r.articulation_points)
+      point.Bind(1, id).Bind(2, int64_t{a.snapshot}).Bind(3, int64_t{a.node}).Run();
+  }
+  if (!r.route_snapshots.empty()) {
+    SqliteStatement route(db_,
+                          "INSERT INTO route_snapshots (run_id, flow_id, snapshot, hops, path) "
+                          "VALUES (?1, ?2, ?3, ?4, ?5)");
+    for (const auto& rt : r.route_snapshots) {
+      route.Bind(1, id).Bind(2, int64_t{rt.flow_id}).Bind(3, int64_t{rt.snapshot});
+      if (rt.hops < 0)
+        route.BindNull(4);
+      else
+        route.Bind(4, int64_t{rt.hops});
+      route.Bind(5, std::string_view(rt.path)).Run();
+    }
+  }
+
   tx.Commit();
   return id;
 }
@@ -368,6 +430,38 @@ RunRecord ResultsDb::ReadRun(int64_t run_id) {
                         fault.Int64(10) != 0, ToUint64(fault.Int64(11)), ToUint64(fault.Int64(12)),
                         ToUint64(fault.Int64(13)), ToUint64(fault.Int64(14)),
                         ToUint64(fault.Int64(15)), ToUint64(fault.Int64(16))});
+
+  SqliteStatement conn(db_,
+                       "SELECT snapshot, t_s, nodes, links, components, largest_component, "
+                       "lambda2, lambda2_weighted, bridges, articulation_points FROM connectivity "
+                       "WHERE run_id = ?1 ORDER BY rowid");
+  conn.Bind(1, run_id);
+  auto int_of = [](SqliteStatement& q, int column) { return static_cast<int>(q.Int64(column)); };
+  while (conn.Step())
+    r.connectivity.push_back({int_of(conn, 0), conn.Real(1), int_of(conn, 2), int_of(conn, 3),
+                              int_of(conn, 4), int_of(conn, 5), conn.Real(6), conn.Real(7),
+                              int_of(conn, 8), int_of(conn, 9)});
+  SqliteStatement link(db_,
+                       "SELECT snapshot, a, b, success_ab, success_ba, snr_ab_db, snr_ba_db, "
+                       "path_loss_db, obstruction_db, linked, bridge FROM link_snapshots WHERE "
+                       "run_id = ?1 ORDER BY rowid");
+  link.Bind(1, run_id);
+  while (link.Step())
+    r.link_snapshots.push_back({int_of(link, 0), int_of(link, 1), int_of(link, 2), link.Real(3),
+                                link.Real(4), link.Real(5), link.Real(6), link.Real(7),
+                                link.Real(8), link.Int64(9) != 0, link.Int64(10) != 0});
+  SqliteStatement point(db_,
+                        "SELECT snapshot, node FROM articulation_points WHERE run_id = ?1 ORDER "
+                        "BY rowid");
+  point.Bind(1, run_id);
+  while (point.Step()) r.articulation_points.push_back({int_of(point, 0), int_of(point, 1)});
+  SqliteStatement route(db_,
+                        "SELECT flow_id, snapshot, hops, path FROM route_snapshots WHERE run_id = "
+                        "?1 ORDER BY rowid");
+  route.Bind(1, run_id);
+  while (route.Step())
+    r.route_snapshots.push_back({int_of(route, 0), int_of(route, 1),
+                                 route.IsNull(2) ? -1 : int_of(route, 2), route.Text(3)});
   return r;
 }
 

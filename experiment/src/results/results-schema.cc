@@ -37,6 +37,53 @@ CREATE TABLE faults (
 );
 )sql";
 
+// Version 3: the link graph on every snapshot (docs/models/connectivity.md).
+constexpr const char* kConnectivitySql = R"sql(
+CREATE TABLE link_snapshots (
+  run_id         INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  snapshot       INTEGER NOT NULL,
+  a              INTEGER NOT NULL,
+  b              INTEGER NOT NULL CHECK (a < b),
+  success_ab     REAL,
+  success_ba     REAL,
+  snr_ab_db      REAL,
+  snr_ba_db      REAL,
+  path_loss_db   REAL,
+  obstruction_db REAL,
+  linked         INTEGER NOT NULL CHECK (linked IN (0, 1)),
+  bridge         INTEGER NOT NULL CHECK (bridge IN (0, 1)),
+  UNIQUE (run_id, snapshot, a, b)
+);
+CREATE TABLE connectivity (
+  run_id              INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  snapshot            INTEGER NOT NULL,
+  t_s                 REAL NOT NULL,
+  nodes               INTEGER NOT NULL,
+  links               INTEGER NOT NULL,
+  components          INTEGER NOT NULL,
+  largest_component   INTEGER NOT NULL,
+  lambda2             REAL,
+  lambda2_weighted    REAL,
+  bridges             INTEGER NOT NULL,
+  articulation_points INTEGER NOT NULL,
+  UNIQUE (run_id, snapshot)
+);
+CREATE TABLE articulation_points (
+  run_id   INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  snapshot INTEGER NOT NULL,
+  node     INTEGER NOT NULL,
+  UNIQUE (run_id, snapshot, node)
+);
+CREATE TABLE route_snapshots (
+  run_id   INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  flow_id  INTEGER NOT NULL,
+  snapshot INTEGER NOT NULL,
+  hops     INTEGER,
+  path     TEXT NOT NULL DEFAULT '',
+  UNIQUE (run_id, flow_id, snapshot)
+);
+)sql";
+
 constexpr const char* kVersion1Sql = R"sql(
 CREATE TABLE meta (
   key   TEXT PRIMARY KEY,
@@ -133,12 +180,13 @@ CREATE INDEX world_run_id ON world (run_id);
 }  // namespace
 
 const char* SchemaSql() {
-  static const std::string sql = std::string(kVersion1Sql) + kFaultsSql;
+  static const std::string sql = std::string(kVersion1Sql) + kFaultsSql + kConnectivitySql;
   return sql.c_str();
 }
 
 const char* MigrationSql(int from) {
   if (from == 1) return kFaultsSql;
+  if (from == 2) return kConnectivitySql;
   return nullptr;
 }
 

@@ -148,6 +148,30 @@ std::string ToJson(const RunRecord& r) {
                         {"downs", f.downs},
                         {"ups", f.ups}});
   }
+  // Schema version 3 rows: absent when none (connectivity off), so older
+  // records read as before.
+  if (!r.connectivity.empty()) {
+    json& conn = j["connectivity"] = json::array();
+    for (const auto& c : r.connectivity)
+      conn.push_back({c.snapshot, Real(c.t_s), c.nodes, c.links, c.components, c.largest_component,
+                      Real(c.lambda2), Real(c.lambda2_weighted), c.bridges, c.articulation_points});
+  }
+  if (!r.link_snapshots.empty()) {
+    json& links = j["link_snapshots"] = json::array();
+    for (const auto& l : r.link_snapshots)
+      links.push_back({l.snapshot, l.a, l.b, Real(l.success_ab), Real(l.success_ba),
+                       Real(l.snr_ab_db), Real(l.snr_ba_db), Real(l.path_loss_db),
+                       Real(l.obstruction_db), l.linked, l.bridge});
+  }
+  if (!r.articulation_points.empty()) {
+    json& points = j["articulation_points"] = json::array();
+    for (const auto& a : r.articulation_points) points.push_back({a.snapshot, a.node});
+  }
+  if (!r.route_snapshots.empty()) {
+    json& routes = j["route_snapshots"] = json::array();
+    for (const auto& rt : r.route_snapshots)
+      routes.push_back({rt.flow_id, rt.snapshot, rt.hops, rt.path});
+  }
   json& world = j["world"] = json::array();
   for (const auto& w : r.world)
     world.push_back({{"kind", w.kind},
@@ -212,6 +236,34 @@ RunRecord RunRecordFromJson(std::string_view text) {
                             f.at("bits_flipped").get<uint64_t>(), f.at("downs").get<uint64_t>(),
                             f.at("ups").get<uint64_t>()});
     }
+    // Compact rows (arrays in column order): these tables can be long.
+    auto real_at = [](const json& row, size_t k) {
+      return row.at(k).is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                 : row.at(k).get<double>();
+    };
+    if (j.contains("connectivity")) {
+      for (const json& c : j.at("connectivity"))
+        r.connectivity.push_back({c.at(0).get<int>(), real_at(c, 1), c.at(2).get<int>(),
+                                  c.at(3).get<int>(), c.at(4).get<int>(), c.at(5).get<int>(),
+                                  real_at(c, 6), real_at(c, 7), c.at(8).get<int>(),
+                                  c.at(9).get<int>()});
+    }
+    if (j.contains("link_snapshots")) {
+      for (const json& l : j.at("link_snapshots"))
+        r.link_snapshots.push_back({l.at(0).get<int>(), l.at(1).get<int>(), l.at(2).get<int>(),
+                                    real_at(l, 3), real_at(l, 4), real_at(l, 5), real_at(l, 6),
+                                    real_at(l, 7), real_at(l, 8), l.at(9).get<bool>(),
+                                    l.at(10).get<bool>()});
+    }
+    if (j.contains("articulation_points")) {
+      for (const json& a : j.at("articulation_points"))
+        r.articulation_points.push_back({a.at(0).get<int>(), a.at(1).get<int>()});
+    }
+    if (j.contains("route_snapshots")) {
+      for (const json& rt : j.at("route_snapshots"))
+        r.route_snapshots.push_back({rt.at(0).get<int>(), rt.at(1).get<int>(), rt.at(2).get<int>(),
+                                     rt.at(3).get<std::string>()});
+    }
     return r;
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("malformed run record JSON: ") + e.what());
@@ -251,8 +303,39 @@ bool SameRecord(const RunRecord& a, const RunRecord& b) {
            x.corrupted == y.corrupted && x.bits_flipped == y.bits_flipped && x.downs == y.downs &&
            x.ups == y.ups;
   };
-  return a.scenario == b.scenario && a.algorithm == b.algorithm && a.status == b.status &&
-         a.error == b.error && a.seed == b.seed && a.run == b.run &&
+  auto same_conn = [](const ConnectivityRow& x, const ConnectivityRow& y) {
+    return x.snapshot == y.snapshot && SameReal(x.t_s, y.t_s) && x.nodes == y.nodes &&
+           x.links == y.links && x.components == y.components &&
+           x.largest_component == y.largest_component && SameReal(x.lambda2, y.lambda2) &&
+           SameReal(x.lambda2_weighted, y.lambda2_weighted) && x.bridges == y.bridges &&
+           x.articulation_points == y.articulation_points;
+  };
+  auto same_link = [](const LinkSnapshotRow& x, const LinkSnapshotRow& y) {
+    return x.snapshot == y.snapshot && x.a == y.a && x.b == y.b &&
+           SameReal(x.success_ab, y.success_ab) && SameReal(x.success_ba, y.success_ba) &&
+           SameReal(x.snr_ab_db, y.snr_ab_db) && SameReal(x.snr_ba_db, y.snr_ba_db) &&
+           SameReal(x.path_loss_db, y.path_loss_db) &&
+           SameReal(x.obstruction_db, y.obstruction_db) && x.linked == y.linked &&
+           x.bridge == y.bridge;
+  };
+  auto same_cut = [](const ArticulationPointRow& x, const ArticulationPointRow& y) {
+    return x.snapshot == y.snapshot && x.node == y.node;
+  };
+  auto same_route = [](const RouteSnapshotRow& x, const RouteSnapshotRow& y) {
+    return x.flow_id == y.flow_id && x.snapshot == y.snapshot && x.hops == y.hops &&
+           x.path == y.path;
+  };
+  const bool same_graph =
+      std::equal(a.connectivity.begin(), a.connectivity.end(), b.connectivity.begin(),
+                 b.connectivity.end(), same_conn) &&
+      std::equal(a.link_snapshots.begin(), a.link_snapshots.end(), b.link_snapshots.begin(),
+                 b.link_snapshots.end(), same_link) &&
+      std::equal(a.articulation_points.begin(), a.articulation_points.end(),
+                 b.articulation_points.begin(), b.articulation_points.end(), same_cut) &&
+      std::equal(a.route_snapshots.begin(), a.route_snapshots.end(), b.route_snapshots.begin(),
+                 b.route_snapshots.end(), same_route);
+  return same_graph && a.scenario == b.scenario && a.algorithm == b.algorithm &&
+         a.status == b.status && a.error == b.error && a.seed == b.seed && a.run == b.run &&
          SameReal(a.sim_time_s, b.sim_time_s) && SameReal(a.wall_time_s, b.wall_time_s) &&
          a.events == b.events && a.started_at == b.started_at &&
          a.swarmnet_version == b.swarmnet_version && a.params == b.params &&

@@ -210,6 +210,23 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
        "end when no vehicle is alive or all alive are in the target"},
       {"run.seed", SN_REF(S, s.seed), kNonNegative, "simulation seed"},
       {"run.run", SN_REF(S, s.run), kNonNegative, "run number (substream)"},
+      {"connectivity.enabled", SN_REF(S, s.connectivity.enabled), kAny,
+       "measure the PHY link graph every snapshot (tables connectivity, route_snapshots, "
+       "articulation_points, link_snapshots)"},
+      {"connectivity.link_threshold",
+       SN_REF(S, s.connectivity.link_threshold),
+       {0, 1, true, false},
+       "a link needs this frame success rate both ways"},
+      {"connectivity.frame_bytes",
+       SN_REF(S, s.connectivity.frame_bytes),
+       {14, 2346},
+       "MPDU size of the test frame at the control rate [bytes]"},
+      {"connectivity.record_links", SN_REF(S, s.connectivity.record_links), kAny,
+       "also record every pair with success > 0 either way in link_snapshots (else links only)"},
+      {"connectivity.max_eigen_nodes",
+       SN_REF(S, s.connectivity.max_eigen_nodes),
+       {2, 20000},
+       "lambda2 is computed (dense, O(n^3)) up to this many nodes, NULL above"},
   };
   return fields;
 }

@@ -57,6 +57,10 @@ results::RunRecord ToRunRecord(const SwarmScenario& s, const SwarmResult& r,
                           f.above_fcs, c.matched, c.dropped, c.corrupted, c.bits_flipped, c.downs,
                           c.ups});
   }
+  rec.connectivity = r.connectivity;
+  rec.link_snapshots = r.link_snapshots;
+  rec.articulation_points = r.articulation_points;
+  rec.route_snapshots = r.route_snapshots;
   return rec;
 }
 

@@ -1,5 +1,7 @@
 #include "swarmnet/wifi/channel/wireless-channel.h"
 
+#include <string_view>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -135,6 +137,40 @@ double WirelessChannel::RxPowerDbm(const WifiPhy& tx, const WifiPhy& rx, double 
   const Vec2 ptx = ends_[t].mobility->Position(now), prx = ends_[r].mobility->Position(now);
   return tx_power_dbm + tx.Config().tx_gain_db + rx.Config().rx_gain_db -
          LinkLossDb(t, r, ptx, prx);
+}
+
+WirelessChannel::LinkTerms WirelessChannel::InspectLink(const WifiPhy& tx,
+                                                        const WifiPhy& rx) const {
+  const size_t t = IndexOf(tx), r = IndexOf(rx);
+  const Time now = sim_.Now();
+  const LinkEnds link{ends_[t].mobility->Position(now),
+                      ends_[r].mobility->Position(now),
+                      ends_[t].height_m,
+                      ends_[r].height_m,
+                      tx.NodeId(),
+                      rx.NodeId()};
+  std::vector<double> per_term;
+  LinkTerms out;
+  out.total_loss_db = loss_->LossDb(link, frequency_hz_, &per_term);
+  for (size_t i = 0; i < per_term.size(); ++i) {
+    if (i == 0) {
+      out.path_loss_db = per_term[i];
+    } else if (std::string_view(loss_->Term(i).Name()) == "fresnel-obstruction") {
+      out.obstruction_db += per_term[i];
+    }
+  }
+  return out;
+}
+
+double WirelessChannel::RangeForLossM(double max_loss_db) const {
+  double lo = 1.0, hi = 1.0;
+  while (hi < 1e7 && loss_->MinLossDb(LinkBound{hi, frequency_hz_, max_height_m_}) < max_loss_db)
+    hi *= 2;
+  for (int it = 0; it < 60 && hi - lo > 0.01; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (loss_->MinLossDb(LinkBound{mid, frequency_hz_, max_height_m_}) < max_loss_db ? lo : hi) = mid;
+  }
+  return hi;
 }
 
 void WirelessChannel::Transmit(WifiPhy& sender, const PpduRef& ppdu) {

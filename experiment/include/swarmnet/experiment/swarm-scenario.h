@@ -19,6 +19,7 @@
 #include "swarmnet/core/geometry/rect.h"
 #include "swarmnet/core/geometry/vec2.h"
 #include "swarmnet/routing/dsr/dsr-config.h"
+#include "swarmnet/swarm/frame-overhead.h"
 #include "swarmnet/swarm/knowledge-exchange.h"
 #include "swarmnet/wifi/phy/wifi-mode.h"
 #include "swarmnet/wifi/phy/wifi-phy.h"
@@ -83,6 +84,17 @@ struct FaultSpec {
   FaultRule ToRule() const;
 };
 
+// The link-graph measurement (docs/models/connectivity.md). Off by
+// default: a run records exactly what it did before.
+struct ConnectivitySpec {
+  bool enabled = false;
+  double link_threshold = 0.9;  // (0, 1]
+  // The smallest in-band knowledge broadcast (one item): 104 bytes.
+  uint32_t frame_bytes = static_cast<uint32_t>(KnowledgeFrameBytes(1));
+  bool record_links = false;
+  uint32_t max_eigen_nodes = 1500;
+};
+
 struct SwarmScenario {
   std::string name = "custom";
   // --- world ---
@@ -139,6 +151,8 @@ struct SwarmScenario {
   uint64_t run = 1;
   // --- fault injection ---
   std::vector<FaultSpec> faults{};
+  // --- measurement ---
+  ConnectivitySpec connectivity{};
   // Output only, not a parameter: write DIR/swarmnet-<node>-0.pcap if set.
   std::string pcap_dir{};
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmnet/experiment/results/run-record.h"
 #include "swarmnet/experiment/swarm-scenario.h"
 
 namespace swarmnet {
@@ -60,6 +61,12 @@ struct SwarmResult {
     FaultCounts counts;
   };
   std::vector<Fault> faults;
+  // With connectivity.enabled: one row per snapshot (and per flow, link,
+  // articulation point), as the results tables of schema version 3.
+  std::vector<results::ConnectivityRow> connectivity;
+  std::vector<results::LinkSnapshotRow> link_snapshots;
+  std::vector<results::ArticulationPointRow> articulation_points;
+  std::vector<results::RouteSnapshotRow> route_snapshots;
   uint32_t vehicles_alive = 0, vehicles_arrived = 0;
   double sim_time_s = 0;
   uint64_t events = 0;
@@ -72,6 +79,7 @@ using SwarmProgress = std::function<void(uint32_t, double)>;
 
 class SwarmController;
 class Simulation;
+class ConnectivityMonitor;
 
 // The built simulation, for scripts and tests that want to connect trace
 // sources (controller, DSR, MAC) before running:
@@ -89,6 +97,9 @@ class SwarmSimulation {
 
   Simulation& Sim();
   SwarmController& Controller();
+  // The link-graph monitor (connectivity.enabled), null otherwise: connect
+  // to its `measured` trace for each snapshot's graph.
+  ConnectivityMonitor* Connectivity();
   // Runs to the end (time limit or mission over) and collects. Once.
   SwarmResult Run(const SwarmProgress& progress = {});
 

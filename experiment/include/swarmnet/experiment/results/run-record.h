@@ -32,6 +32,29 @@ struct RunSpec {
   std::string Key() const;
 };
 
+// Schema version 3: the link graph per snapshot (docs/models/connectivity.md).
+struct LinkSnapshotRow {
+  int snapshot = 0, a = 0, b = 0;  // node ids, a < b
+  double success_ab = 0, success_ba = 0, snr_ab_db = 0, snr_ba_db = 0;
+  double path_loss_db = 0, obstruction_db = 0;
+  bool linked = false, bridge = false;
+};
+struct ConnectivityRow {
+  int snapshot = 0;
+  double t_s = 0;
+  int nodes = 0, links = 0, components = 0, largest_component = 0;
+  double lambda2 = 0, lambda2_weighted = 0;  // NaN: not computed (NULL)
+  int bridges = 0, articulation_points = 0;
+};
+struct ArticulationPointRow {
+  int snapshot = 0, node = 0;
+};
+struct RouteSnapshotRow {
+  int flow_id = 0, snapshot = 0;
+  int hops = -1;     // -1: no route (NULL)
+  std::string path;  // space-separated node ids src..dst, '' if none
+};
+
 struct RunRecord {
   std::string scenario, algorithm;
   std::string status = "ok";  // "ok" | "failed"
@@ -97,6 +120,10 @@ struct RunRecord {
   std::vector<NodeStat> node_stats;
   std::vector<WorldItem> world;
   std::vector<Fault> faults;
+  std::vector<LinkSnapshotRow> link_snapshots;
+  std::vector<ConnectivityRow> connectivity;
+  std::vector<ArticulationPointRow> articulation_points;
+  std::vector<RouteSnapshotRow> route_snapshots;
 };
 
 // A record for a run that produced nothing but an error: identity from the

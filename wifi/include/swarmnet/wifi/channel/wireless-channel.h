@@ -69,6 +69,20 @@ class WirelessChannel : public Channel, public SimObject {
   const PropagationLossChain& Loss() const { return *loss_; }
   double MaxRangeM() const { return max_range_m_; }
 
+  // The loss of the link tx -> rx now, split for reports: the first term of
+  // the chain (the path-loss law), the Fresnel obstruction terms, and the
+  // total (shadowing included). Computed afresh: no cache entry, no counter
+  // and no other state changes, so an observer asking it (the connectivity
+  // monitor) leaves every run's results as they were.
+  struct LinkTerms {
+    double path_loss_db = 0, obstruction_db = 0, total_loss_db = 0;
+  };
+  LinkTerms InspectLink(const WifiPhy& tx, const WifiPhy& rx) const;
+  // The largest distance at which the chain's loss lower bound is still
+  // below `max_loss_db` (for any attached antenna height): no link longer
+  // than this can have a loss under it.
+  double RangeForLossM(double max_loss_db) const;
+
   // Link faults (drop, corrupt, blackout per transmitter/receiver pair):
   // every delivery is judged by `faults` when the transmission starts
   // (docs/models/fault-injection.md). Null (the default): none. The
