@@ -121,6 +121,53 @@ std::string BothTerminals(const fs::path& stem, const std::string& size_svg,
          GnuplotQuoted(stem.string() + ".png") + "\nreplot\nset output\n";
 }
 
+// With connectivity rows (connectivity.enabled): lambda2 (unweighted and
+// weighted) and the component count per snapshot, under the throughput
+// panel on the same snapshot axis. Undrawn lambda2 (NULL: above
+// connectivity.max_eigen_nodes) leaves a gap.
+void PlotConnectivity(const RunRecord& r, int64_t run_id, const fs::path& dir,
+                      const std::vector<int>& flow_ids, const std::string& throughput_plot) {
+  std::vector<results::ConnectivityRow> rows = r.connectivity;
+  std::sort(rows.begin(), rows.end(), [](auto& a, auto& b) { return a.snapshot < b.snapshot; });
+  {
+    std::ofstream dat(dir / "connectivity.dat");
+    dat << "# snapshot t_s lambda2 lambda2_weighted components largest_component links\n";
+    auto num = [](double v) { return std::isnan(v) ? std::string("NaN") : std::to_string(v); };
+    for (const auto& c : rows) {
+      dat << c.snapshot << ' ' << c.t_s << ' ' << num(c.lambda2) << ' ' << num(c.lambda2_weighted)
+          << ' ' << c.components << ' ' << c.largest_component << ' ' << c.links << '\n';
+    }
+  }
+  std::string body =
+      "set multiplot layout 2,1 title " +
+      GnuplotQuoted(RunTitle(r, run_id) + ": throughput and connectivity per snapshot") +
+      " noenhanced\n"
+      "unset y2label\nunset y2tics\nset ytics mirror\n"
+      "set xlabel 'snapshot'\nset grid\nset key outside right top\n"
+      "set ylabel 'throughput (kbit/s)'\nset yrange [0:*]\n" +
+      (flow_ids.empty() ? std::string("plot NaN notitle\n") : throughput_plot) +
+      "set ylabel 'algebraic connectivity {/Symbol l}_2'\nset yrange [0:*]\n"
+      "set y2label 'components'\nset y2range [0:*]\nset y2tics 1\nset ytics nomirror\n"
+      "plot 'connectivity.dat' using 1:3 with linespoints lw 2 pt 7 ps 0.5 lc 1 title "
+      "'{/Symbol l}_2', \\\n"
+      " 'connectivity.dat' using 1:4 with linespoints lw 2 pt 5 ps 0.5 lc 2 title "
+      "'{/Symbol l}_2 weighted', \\\n"
+      " 'connectivity.dat' using 1:5 axes x1y2 with steps lw 2 lc 7 title 'components'\n"
+      "unset multiplot\n";
+  {
+    std::ofstream gp(dir / "connectivity.gp");
+    // Multiplot does not replot: each terminal gets the whole body.
+    gp << "cd " << GnuplotQuoted(dir.string()) << "\n"
+       << "set terminal svg size 800,720 dynamic enhanced font 'Sans,12'\nset output "
+       << GnuplotQuoted((dir / "connectivity.svg").string()) << "\n"
+       << body << "set output\n"
+       << "set terminal pngcairo size 1000,900 enhanced font 'Sans,11'\nset output "
+       << GnuplotQuoted((dir / "connectivity.png").string()) << "\n"
+       << body << "set output\n";
+  }
+  RunGnuplot(dir / "connectivity.gp");
+}
+
 void PlotRun(const RunRecord& r, int64_t run_id, const fs::path& dir) {
   // --- data ---
   std::ofstream obstacles(dir / "obstacles.dat"), orbits(dir / "threat-orbits.dat"),
@@ -251,6 +298,7 @@ void PlotRun(const RunRecord& r, int64_t run_id, const fs::path& dir) {
        << BothTerminals(dir / "throughput", "800,480", "1000,600", tbody + tplot);
   }
   RunGnuplot(dir / "throughput.gp");
+  if (!r.connectivity.empty()) PlotConnectivity(r, run_id, dir, ids, tplot);
 }
 
 // One number per run, or nullopt if the run does not have it.
@@ -403,7 +451,9 @@ class PlotCommand final : public Command {
         "Writes SVG and PNG (with their .dat data and .gp gnuplot scripts) into DIR.\n"
         "  one run:  trajectories.{svg,png} (obstacles, dashed threat orbits, old and new\n"
         "            target, start o / end square markers, destroyed vehicles X) and\n"
-        "            throughput.{svg,png} (each flow per snapshot)\n"
+        "            throughput.{svg,png} (each flow per snapshot) and, if the run has\n"
+        "            connectivity rows, connectivity.{svg,png} (throughput above lambda2\n"
+        "            and the component count)\n"
         "  a sweep:  METRIC-vs-PARAM.{svg,png}: mean and 95% Student-t interval per value\n"
         "Metrics: throughput.flowN, delivery.flowN, arrived, destroyed, sim_time_s,\n"
         "wall_time_s, events.\n"
@@ -457,8 +507,8 @@ class PlotCommand final : public Command {
       throw UsageError("--run " + std::to_string(id) + ": " + e.what());
     }
     PlotRun(r, id, dir);
-    std::printf("wrote %s/trajectories.svg, trajectories.png, throughput.svg, throughput.png\n",
-                dir.c_str());
+    std::printf("wrote %s/trajectories.svg, trajectories.png, throughput.svg, throughput.png%s\n",
+                dir.c_str(), r.connectivity.empty() ? "" : ", connectivity.svg, connectivity.png");
     return 0;
   }
 

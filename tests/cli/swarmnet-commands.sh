@@ -108,6 +108,17 @@ for f in trajectories throughput; do
   file plots/$f.png | grep -q "PNG image data" || fail "plots/$f.png is not a PNG"
   grep -q "<svg" plots/$f.svg || fail "plots/$f.svg is not SVG"
 done
+[ ! -e plots/connectivity.svg ] || fail "a run without connectivity rows got a connectivity plot"
+# With connectivity.enabled: lambda2 and components under the throughput.
+"$SWARMNET" run fig2 --set run.duration=8 --set connectivity.enabled=true --db c.db --no-progress >c.txt 2>&1 ||
+  fail "run with connectivity: $(cat c.txt)"
+[ "$(q c.db "SELECT count(*) FROM connectivity")" -ge 8 ] || fail "connectivity rows"
+"$SWARMNET" plot c.db --out cplots >plot.txt 2>&1 || fail "plot connectivity: $(cat plot.txt)"
+grep -q "connectivity.svg, connectivity.png" plot.txt || fail "plot did not name connectivity: $(cat plot.txt)"
+[ -s cplots/connectivity.svg ] && grep -q "<svg" cplots/connectivity.svg || fail "cplots/connectivity.svg"
+file cplots/connectivity.png | grep -q "PNG image data" || fail "cplots/connectivity.png is not a PNG"
+grep -q "components" cplots/connectivity.gp || fail "connectivity.gp draws no components"
+echo "ok: connectivity plot"
 printf 'base = "fig2"\nname = "s"\nreplications = 3\n[parameters]\n"radio.data_rate_mbps" = [2, 11]\n"run.duration" = [5]\n' >small.toml
 "$SWARMNET" sweep small.toml --db s.db -j 2 >sweep.txt 2>&1 || fail "sweep: $(cat sweep.txt)"
 [ "$(q s.db "SELECT count(*) FROM runs WHERE sweep = 's' AND status = 'ok'")" = 6 ] || fail "sweep runs"
