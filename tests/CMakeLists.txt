@@ -78,6 +78,14 @@ if(SWARMNET_BUILD_EXAMPLES)
   add_test(NAME pcap.tshark-decodes-arp-ipv4-udp
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/tshark-check.sh $<TARGET_FILE:udp-two-nodes>
       --packets=20 --size=700)
+  # The link graph of Fig. 3's swarm: one line per snapshot and the summary.
+  add_test(NAME examples.swarm-connectivity
+    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:swarm-connectivity> "-DARGS=--duration=6"
+      -DEXPECT=0 "-DMATCH=snap +t_s +links.* 5 +5.0 +[0-9]+ +[1-9] .*snapshots [67], split into more than one component in [0-9]"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect-exit.cmake)
+  add_test(NAME examples.swarm-connectivity-bad-threshold-exits-2
+    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:swarm-connectivity> -DARGS=--threshold=0
+      -DEXPECT=2 -DMATCH=link_threshold -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect-exit.cmake)
   add_test(NAME examples.link-behind-obstacle COMMAND link-behind-obstacle --frames=20 --step=5)
   set_tests_properties(examples.link-behind-obstacle PROPERTIES
     PASS_REGULAR_EXPRESSION "25.0 +-[0-9.]+ +0.00 +[0-9.]+ +1.000")
