@@ -4,10 +4,13 @@
 // flows, traces; run; collect.
 #include "swarmnet/experiment/swarm-simulation.h"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
+#include "swarmnet/control/knowledge.h"
 #include "swarmnet/control/world.h"
 #include "swarmnet/core/fault/fault-injector.h"
 #include "swarmnet/core/simulation.h"
@@ -35,6 +38,25 @@ void AddStats(SwarmResult& r, uint32_t node, const char* layer, const C& c) {
   ForEachCounter(c, [&](std::string_view name, uint64_t v) {
     r.node_stats.push_back({node, layer, std::string(name), static_cast<double>(v)});
   });
+}
+
+// The row of knowledge_snapshots for vehicle `node` at snapshot `k`.
+SwarmResult::KnowledgeSnapshot KnowledgeSnapshotOf(const KnowledgeBase& kb, uint32_t node,
+                                                   uint32_t k, Time now) {
+  int known = 0, aged = 0;
+  double max_age = 0, sum_age = 0;
+  for (const KnowledgeItem& item : kb.Items()) {
+    if (item.kind == KnowledgeKind::kVehicle && item.subject == node) continue;
+    ++known;
+    if (item.kind == KnowledgeKind::kVehicle || item.kind == KnowledgeKind::kThreat) {
+      const double age = (now - item.observed).Seconds();
+      max_age = std::max(max_age, age);
+      sum_age += age;
+      ++aged;
+    }
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {node, k, known, aged ? max_age : nan, aged ? sum_age / aged : nan};
 }
 
 }  // namespace
@@ -181,6 +203,11 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
     for (uint32_t i = 0; i < n; ++i) {
       const Vec2 p = mobility[i]->Position(t);
       result.trajectories.push_back({i, k, t.Seconds(), p.x, p.y, ctl.Alive(i)});
+      result.knowledge_snapshots.push_back(KnowledgeSnapshotOf(ctl.Knowledge(i), i, k, t));
+    }
+    for (size_t j = 0; j < st.threats.size(); ++j) {
+      const Vec2 p = st.threats[j]->Position(t);
+      result.threat_snapshots.push_back({static_cast<uint32_t>(j), k, t.Seconds(), p.x, p.y});
     }
     if (st.progress) st.progress(k, t.Seconds());
   });

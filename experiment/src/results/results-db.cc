@@ -236,6 +236,30 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Run();
   }
 
+  SqliteStatement know(db_,
+                       "INSERT INTO knowledge_snapshots (run_id, node, snapshot, known, max_age_s, "
+                       "mean_age_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+  for (const auto& k : r.knowledge_snapshots)
+    know.Bind(1, id)
+        .Bind(2, int64_t{k.node})
+        .Bind(3, int64_t{k.snapshot})
+        .Bind(4, int64_t{k.known})
+        .Bind(5, k.max_age_s)
+        .Bind(6, k.mean_age_s)
+        .Run();
+
+  SqliteStatement threat(db_,
+                         "INSERT INTO threat_snapshots (run_id, threat, snapshot, t_s, x, y) "
+                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+  for (const auto& t : r.threat_snapshots)
+    threat.Bind(1, id)
+        .Bind(2, int64_t{t.threat})
+        .Bind(3, int64_t{t.snapshot})
+        .Bind(4, t.t_s)
+        .Bind(5, t.x)
+        .Bind(6, t.y)
+        .Run();
+
   tx.Commit();
   return id;
 }
@@ -368,6 +392,24 @@ RunRecord ResultsDb::ReadRun(int64_t run_id) {
                         fault.Int64(10) != 0, ToUint64(fault.Int64(11)), ToUint64(fault.Int64(12)),
                         ToUint64(fault.Int64(13)), ToUint64(fault.Int64(14)),
                         ToUint64(fault.Int64(15)), ToUint64(fault.Int64(16))});
+
+  SqliteStatement know(db_,
+                       "SELECT node, snapshot, known, max_age_s, mean_age_s FROM "
+                       "knowledge_snapshots WHERE run_id = ?1 ORDER BY rowid");
+  know.Bind(1, run_id);
+  while (know.Step())
+    r.knowledge_snapshots.push_back({static_cast<int>(know.Int64(0)),
+                                     static_cast<int>(know.Int64(1)),
+                                     static_cast<int>(know.Int64(2)), know.Real(3), know.Real(4)});
+
+  SqliteStatement threat(db_,
+                         "SELECT threat, snapshot, t_s, x, y FROM threat_snapshots WHERE run_id = "
+                         "?1 ORDER BY rowid");
+  threat.Bind(1, run_id);
+  while (threat.Step())
+    r.threat_snapshots.push_back({static_cast<int>(threat.Int64(0)),
+                                  static_cast<int>(threat.Int64(1)), threat.Real(2), threat.Real(3),
+                                  threat.Real(4)});
   return r;
 }
 

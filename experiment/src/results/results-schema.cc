@@ -37,6 +37,32 @@ CREATE TABLE faults (
 );
 )sql";
 
+// Version 3 (the "viewer" part): what each vehicle knew under Algorithm 2 at
+// each snapshot, and where each threat was, so a replay does not have to
+// re-derive orbits whose speed changes at random.
+constexpr const char* kViewerSql = R"sql(
+CREATE TABLE knowledge_snapshots (
+  run_id     INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  node       INTEGER NOT NULL,
+  snapshot   INTEGER NOT NULL,
+  known      INTEGER NOT NULL,
+  max_age_s  REAL,
+  mean_age_s REAL,
+  UNIQUE (run_id, node, snapshot)
+);
+CREATE INDEX knowledge_snapshots_run_id ON knowledge_snapshots (run_id);
+CREATE TABLE threat_snapshots (
+  run_id   INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  threat   INTEGER NOT NULL,
+  snapshot INTEGER NOT NULL,
+  t_s      REAL NOT NULL,
+  x        REAL,
+  y        REAL,
+  UNIQUE (run_id, threat, snapshot)
+);
+CREATE INDEX threat_snapshots_run_id ON threat_snapshots (run_id);
+)sql";
+
 constexpr const char* kVersion1Sql = R"sql(
 CREATE TABLE meta (
   key   TEXT PRIMARY KEY,
@@ -133,12 +159,13 @@ CREATE INDEX world_run_id ON world (run_id);
 }  // namespace
 
 const char* SchemaSql() {
-  static const std::string sql = std::string(kVersion1Sql) + kFaultsSql;
+  static const std::string sql = std::string(kVersion1Sql) + kFaultsSql + kViewerSql;
   return sql.c_str();
 }
 
 const char* MigrationSql(int from) {
   if (from == 1) return kFaultsSql;
+  if (from == 2) return kViewerSql;
   return nullptr;
 }
 

@@ -7,8 +7,9 @@ namespace swarmnet::results {
 // Stored in PRAGMA user_version and in meta.schema_version. A database with
 // a larger number was written by a newer swarmnet and is refused.
 // Version 2 added the `faults` table; a version-1 file is migrated on open
-// (MigrationSql(1): the table is created, nothing else changes).
-inline constexpr int kSchemaVersion = 2;
+// (MigrationSql(1): the table is created, nothing else changes). Version 3
+// added `knowledge_snapshots` and `threat_snapshots` (MigrationSql(2)).
+inline constexpr int kSchemaVersion = 3;
 
 // The DDL that creates version kSchemaVersion in an empty database.
 const char* SchemaSql();

@@ -148,6 +148,25 @@ std::string ToJson(const RunRecord& r) {
                         {"downs", f.downs},
                         {"ups", f.ups}});
   }
+  // Absent when empty, like faults: a record written before version 3 reads.
+  if (!r.knowledge_snapshots.empty()) {
+    json& know = j["knowledge_snapshots"] = json::array();
+    for (const auto& k : r.knowledge_snapshots)
+      know.push_back({{"node", k.node},
+                      {"snapshot", k.snapshot},
+                      {"known", k.known},
+                      {"max_age_s", Real(k.max_age_s)},
+                      {"mean_age_s", Real(k.mean_age_s)}});
+  }
+  if (!r.threat_snapshots.empty()) {
+    json& threats = j["threat_snapshots"] = json::array();
+    for (const auto& t : r.threat_snapshots)
+      threats.push_back({{"threat", t.threat},
+                         {"snapshot", t.snapshot},
+                         {"t_s", Real(t.t_s)},
+                         {"x", Real(t.x)},
+                         {"y", Real(t.y)}});
+  }
   json& world = j["world"] = json::array();
   for (const auto& w : r.world)
     world.push_back({{"kind", w.kind},
@@ -212,6 +231,17 @@ RunRecord RunRecordFromJson(std::string_view text) {
                             f.at("bits_flipped").get<uint64_t>(), f.at("downs").get<uint64_t>(),
                             f.at("ups").get<uint64_t>()});
     }
+    if (j.contains("knowledge_snapshots")) {
+      for (const json& k : j.at("knowledge_snapshots"))
+        r.knowledge_snapshots.push_back({k.at("node").get<int>(), k.at("snapshot").get<int>(),
+                                         k.at("known").get<int>(), GetReal(k, "max_age_s"),
+                                         GetReal(k, "mean_age_s")});
+    }
+    if (j.contains("threat_snapshots")) {
+      for (const json& t : j.at("threat_snapshots"))
+        r.threat_snapshots.push_back({t.at("threat").get<int>(), t.at("snapshot").get<int>(),
+                                      GetReal(t, "t_s"), GetReal(t, "x"), GetReal(t, "y")});
+    }
     return r;
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("malformed run record JSON: ") + e.what());
@@ -251,6 +281,15 @@ bool SameRecord(const RunRecord& a, const RunRecord& b) {
            x.corrupted == y.corrupted && x.bits_flipped == y.bits_flipped && x.downs == y.downs &&
            x.ups == y.ups;
   };
+  auto same_know = [](const RunRecord::KnowledgeSnapshot& x,
+                      const RunRecord::KnowledgeSnapshot& y) {
+    return x.node == y.node && x.snapshot == y.snapshot && x.known == y.known &&
+           SameReal(x.max_age_s, y.max_age_s) && SameReal(x.mean_age_s, y.mean_age_s);
+  };
+  auto same_threat = [](const RunRecord::ThreatPoint& x, const RunRecord::ThreatPoint& y) {
+    return x.threat == y.threat && x.snapshot == y.snapshot && SameReal(x.t_s, y.t_s) &&
+           SameReal(x.x, y.x) && SameReal(x.y, y.y);
+  };
   return a.scenario == b.scenario && a.algorithm == b.algorithm && a.status == b.status &&
          a.error == b.error && a.seed == b.seed && a.run == b.run &&
          SameReal(a.sim_time_s, b.sim_time_s) && SameReal(a.wall_time_s, b.wall_time_s) &&
@@ -266,7 +305,12 @@ bool SameRecord(const RunRecord& a, const RunRecord& b) {
          std::equal(a.node_stats.begin(), a.node_stats.end(), b.node_stats.begin(),
                     b.node_stats.end(), same_stat) &&
          std::equal(a.world.begin(), a.world.end(), b.world.begin(), b.world.end(), same_item) &&
-         std::equal(a.faults.begin(), a.faults.end(), b.faults.begin(), b.faults.end(), same_fault);
+         std::equal(a.faults.begin(), a.faults.end(), b.faults.begin(), b.faults.end(),
+                    same_fault) &&
+         std::equal(a.knowledge_snapshots.begin(), a.knowledge_snapshots.end(),
+                    b.knowledge_snapshots.begin(), b.knowledge_snapshots.end(), same_know) &&
+         std::equal(a.threat_snapshots.begin(), a.threat_snapshots.end(),
+                    b.threat_snapshots.begin(), b.threat_snapshots.end(), same_threat);
 }
 
 }  // namespace swarmnet::results

@@ -45,6 +45,13 @@ results::RunRecord ToRunRecord(const SwarmScenario& s, const SwarmResult& r,
   for (const auto& t : r.trajectories) {
     rec.trajectories.push_back({i(t.node), i(t.snapshot), t.t_s, t.x, t.y, t.alive});
   }
+  for (const auto& k : r.knowledge_snapshots) {
+    rec.knowledge_snapshots.push_back(
+        {i(k.node), i(k.snapshot), k.known, k.max_age_s, k.mean_age_s});
+  }
+  for (const auto& t : r.threat_snapshots) {
+    rec.threat_snapshots.push_back({i(t.threat), i(t.snapshot), t.t_s, t.x, t.y});
+  }
   for (const auto& e : r.vehicle_events) rec.vehicle_events.push_back({i(e.node), e.t_s, e.kind});
   for (const auto& n : r.node_stats)
     rec.node_stats.push_back({i(n.node), n.layer, n.name, n.value});

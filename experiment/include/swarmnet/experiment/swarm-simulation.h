@@ -48,8 +48,24 @@ struct SwarmResult {
     double x, y, radius;
     std::string geometry;  // WKT for polygons, empty otherwise
   };
+  // Per vehicle per snapshot, at the slot's start (before that slot's
+  // sensing and exchange): the items of its Algorithm 2 knowledge base other
+  // than its own position, and the age (now - observed) of its vehicle and
+  // threat items, max and mean; NaN when it holds none.
+  struct KnowledgeSnapshot {
+    uint32_t node, snapshot;
+    int known;
+    double max_age_s, mean_age_s;
+  };
+  // Each threat's position at each snapshot's start.
+  struct ThreatPoint {
+    uint32_t threat, snapshot;
+    double t_s, x, y;
+  };
   std::vector<Flow> flows;
   std::vector<FlowSnapshot> flow_snapshots;
+  std::vector<KnowledgeSnapshot> knowledge_snapshots;
+  std::vector<ThreatPoint> threat_snapshots;
   std::vector<TrajectoryPoint> trajectories;
   std::vector<VehicleEvent> vehicle_events;
   std::vector<NodeStat> node_stats;

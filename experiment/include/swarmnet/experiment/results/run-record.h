@@ -90,6 +90,19 @@ struct RunRecord {
     bool above_fcs = false;
     uint64_t matched = 0, dropped = 0, corrupted = 0, bits_flipped = 0, downs = 0, ups = 0;
   };
+  // What vehicle `node` knew at the start of snapshot `snapshot` (table
+  // knowledge_snapshots): items other than its own position; ages over its
+  // vehicle and threat items, NaN (NULL) when it holds none.
+  struct KnowledgeSnapshot {
+    int node = 0, snapshot = 0;
+    int known = 0;
+    double max_age_s = 0, mean_age_s = 0;
+  };
+  // Where threat `threat` was at the start of snapshot `snapshot`.
+  struct ThreatPoint {
+    int threat = 0, snapshot = 0;
+    double t_s = 0, x = 0, y = 0;
+  };
   std::vector<Flow> flows;
   std::vector<FlowSnapshot> flow_snapshots;
   std::vector<TrajectoryPoint> trajectories;
@@ -97,6 +110,8 @@ struct RunRecord {
   std::vector<NodeStat> node_stats;
   std::vector<WorldItem> world;
   std::vector<Fault> faults;
+  std::vector<KnowledgeSnapshot> knowledge_snapshots;
+  std::vector<ThreatPoint> threat_snapshots;
 };
 
 // A record for a run that produced nothing but an error: identity from the
