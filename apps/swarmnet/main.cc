@@ -4,6 +4,7 @@
 //   swarmnet run fig2 --set run.duration=20                  # one scenario run
 //   swarmnet sweep examples/scenarios/alg-compare.toml -j 2  # a resumable sweep
 //   swarmnet plot results.db --out plots                     # pictures of the latest run
+//   swarmnet replay results.db --out run.html                # watch the latest run
 //   swarmnet <subcommand> --help
 //
 // Exit codes: 0 success (and --help), 2 bad command line (unknown subcommand
@@ -20,6 +21,7 @@
 #include "command.h"
 #include "link-command.h"
 #include "plot-command.h"
+#include "replay-command.h"
 #include "run-command.h"
 #include "scenarios-command.h"
 #include "sweep-command.h"
@@ -44,6 +46,10 @@ constexpr CommandEntry kCommands[] = {
      &swarmnet::cli::MakeScenariosCommand},
     {"plot", "Plot a run (trajectories, throughput) or a sweep (metric vs parameter, 95% CI)",
      &swarmnet::cli::MakePlotCommand},
+    {"replay",
+     "Write a self-contained HTML page that animates a recorded run (or an index of a sweep's "
+     "runs)",
+     &swarmnet::cli::MakeReplayCommand},
 };
 
 std::string SubcommandNames() {

@@ -1,0 +1,139 @@
+// End-to-end test of a `swarmnet replay` page in headless Chromium (Debian's
+// chromium package) driven by playwright-core (docs/VIEWER.md):
+//
+//   node replay-test.mjs PAGE.html --vehicles N --obstacles N --threats N
+//        [--links yes|no] [--screenshot FILE.png] [--measure FRAMES]
+//
+// Checks that the page loads with no console errors, draws the expected
+// numbers of vehicles, obstacles and threats, that play advances time, the
+// slider seeks, the step button and the arrow keys step one snapshot,
+// hovering a vehicle shows its details, and that the link/route layers are
+// drawn (--links yes) or shown as absent (--links no). --measure plays
+// FRAMES animation frames and prints the frame times as JSON. Exit 0 when
+// every check passes, 1 otherwise (each failure printed).
+import { chromium } from "playwright-core";
+import { pathToFileURL } from "node:url";
+import path from "node:path";
+
+const args = process.argv.slice(2);
+const page_file = args[0];
+const opt = (name, dflt) => { const i = args.indexOf("--" + name); return i < 0 ? dflt : args[i + 1]; };
+const expected = { vehicles: Number(opt("vehicles")), obstacles: Number(opt("obstacles")), threats: Number(opt("threats", "0")) };
+const links = opt("links", "no") === "yes";
+const failures = [];
+const check = (ok, what) => { console.log(`${ok ? "ok  " : "FAIL"} ${what}`); if (!ok) failures.push(what); };
+
+const browser = await chromium.launch({
+  executablePath: "/usr/bin/chromium",
+  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"],
+});
+try {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  // Self-contained: any request other than the file itself fails the test.
+  const requests = [];
+  context.on("request", (r) => { if (!r.url().startsWith("file:")) requests.push(r.url()); });
+  const page = await context.newPage();
+  const errors = [];
+  page.on("console", (m) => { if (m.type() === "error" || m.type() === "warning") errors.push(`${m.type()}: ${m.text()}`); });
+  page.on("pageerror", (e) => errors.push("pageerror: " + e.message));
+  await page.goto(pathToFileURL(path.resolve(page_file)).href);
+  await page.waitForFunction(() => window.swarmnetViewer && window.swarmnetViewer.stats, null, { timeout: 30000 });
+  const S = await page.evaluate(() => window.swarmnetViewer.model.S);
+  check(S > 2, `the run has snapshots (${S})`);
+
+  // Counts drawn at a mid-run snapshot, before anything is destroyed or not.
+  let st = await page.evaluate(() => window.swarmnetViewer.seek(0));
+  check(st.vehicles === expected.vehicles, `vehicles drawn: ${st.vehicles}, expected ${expected.vehicles}`);
+  check(st.obstacles === expected.obstacles, `obstacles drawn: ${st.obstacles}, expected ${expected.obstacles}`);
+  check(st.threats === expected.threats, `threats drawn: ${st.threats}, expected ${expected.threats}`);
+
+  // Play advances time.
+  await page.click("#play");
+  await page.waitForTimeout(800);
+  const after = await page.evaluate(() => ({ c: window.swarmnetViewer.cursor, playing: window.swarmnetViewer.playing }));
+  check(after.c > 0, `play advances time (cursor ${after.c.toFixed(3)} after 0.8 s)`);
+  await page.click("#play");  // pause
+  check(!(await page.evaluate(() => window.swarmnetViewer.playing)), "the play button pauses again");
+
+  // The slider seeks.
+  const target = Math.floor((S - 1) / 2);
+  await page.locator("#slider").fill(String(target));
+  let c = await page.evaluate(() => window.swarmnetViewer.cursor);
+  check(c === target, `slider seeks to snapshot ${target} (cursor ${c})`);
+  const clock = await page.textContent("#clock");
+  check(clock.includes(`snapshot ${target} `), `the clock shows snapshot ${target}: "${clock}"`);
+
+  // Step button and keyboard.
+  await page.click("#step-forward");
+  c = await page.evaluate(() => window.swarmnetViewer.cursor);
+  check(c === target + 1, `step forward: cursor ${c}, expected ${target + 1}`);
+  await page.focus("#map");
+  await page.keyboard.press("ArrowLeft");
+  c = await page.evaluate(() => window.swarmnetViewer.cursor);
+  check(c === target, `ArrowLeft steps back: cursor ${c}, expected ${target}`);
+  await page.keyboard.press("End");
+  c = await page.evaluate(() => window.swarmnetViewer.cursor);
+  check(c === S - 1, `End goes to the last snapshot: cursor ${c}`);
+  await page.keyboard.press("Home");
+
+  // Hover over vehicle 0 shows its details.
+  await page.evaluate((k) => window.swarmnetViewer.seek(k), target);
+  const at = await page.evaluate(() => {
+    const a = window.swarmnetViewer.app, p = { x: 0, y: 0 };
+    for (let i = 0; i < a.model.N; i++) {
+      if (SN.positionAt(a.model, i, a.cursor, p)) {
+        const r = a.canvas.getBoundingClientRect();
+        return { i, x: r.left + a.view.sx(p.x), y: r.top + a.view.sy(p.y) };
+      }
+    }
+    return null;
+  });
+  await page.mouse.move(at.x, at.y);
+  await page.waitForTimeout(100);
+  const tip = await page.evaluate(() => { const t = document.getElementById("tooltip"); return t.hidden ? "" : t.textContent; });
+  check(/^vehicle \d+/.test(tip) && tip.includes("position"), `hovering a vehicle shows its details: "${tip.split("\n")[0]}"`);
+  await page.mouse.move(5, 5);
+
+  // Link, route and connectivity layers.
+  st = await page.evaluate(() => window.swarmnetViewer.stats);
+  const boxes = await page.evaluate(() => ({ links: document.getElementById("layer-links").disabled, routes: document.getElementById("layer-routes").disabled }));
+  if (links) {
+    check(!boxes.links && !boxes.routes, "the link and route layers are available");
+    let drawn = { links: 0, routes: 0 };
+    for (let k = 0; k < S; k++) {
+      const s = await page.evaluate((kk) => window.swarmnetViewer.seek(kk), k);
+      drawn.links = Math.max(drawn.links, s.links); drawn.routes = Math.max(drawn.routes, s.routes);
+      if (drawn.links && drawn.routes) break;
+    }
+    check(drawn.links > 0, `links drawn (up to ${drawn.links} in a snapshot)`);
+    check(drawn.routes > 0, `routes drawn (up to ${drawn.routes} in a snapshot)`);
+  } else {
+    check(boxes.links && boxes.routes, "without link_snapshots the link and route layers are marked absent");
+  }
+  // Toggling a layer by key: 1 = obstacles.
+  await page.focus("#map");
+  await page.keyboard.press("1");
+  st = await page.evaluate(() => { window.swarmnetViewer.app.draw(); return window.swarmnetViewer.stats; });
+  check(st.obstacles === 0, `key 1 hides the obstacles (${st.obstacles} drawn)`);
+  await page.keyboard.press("1");
+
+  if (opt("screenshot")) {
+    await page.evaluate((k) => window.swarmnetViewer.seek(k), Math.floor((S - 1) * 0.6));
+    await page.mouse.move(5, 5);
+    await page.screenshot({ path: opt("screenshot") });
+    console.log(`screenshot: ${opt("screenshot")}`);
+  }
+  if (opt("measure")) {
+    const m = await page.evaluate((n) => window.swarmnetViewer.measure(n), Number(opt("measure")));
+    console.log("frame-times " + JSON.stringify(m));
+  }
+  check(errors.length === 0, `no console errors or warnings${errors.length ? ": " + errors.join(" | ") : ""}`);
+  check(requests.length === 0, `no network requests${requests.length ? ": " + requests.join(" ") : ""}`);
+} finally {
+  await browser.close();
+}
+if (failures.length) {
+  console.log(`${failures.length} check(s) failed`);
+  process.exit(1);
+}
+console.log("all checks passed");

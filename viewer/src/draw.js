@@ -1,0 +1,252 @@
+// draw.js: one frame of the map on a 2D canvas. Everything is drawn in a few
+// batched paths (one per colour), never one element per vehicle, so a
+// 1 000-vehicle run stays interactive. Returns what it drew (the browser
+// test and the "Now" panel read it).
+"use strict";
+
+SN.FLOW_COLOURS = ["#1f77b4", "#ff7f0e", "#9467bd", "#17becf", "#e377c2", "#8c564b", "#bcbd22", "#7f7f7f"];
+SN.VEHICLE_HUES = 12;
+SN.vehicleColour = (i, alpha = 1) => `hsla(${(i % SN.VEHICLE_HUES) * (360 / SN.VEHICLE_HUES)}, 70%, 42%, ${alpha})`;
+// Link quality (the worse direction's frame success rate) -> red..amber..green.
+SN.qualityColour = function (q, alpha) {
+  const h = Math.max(0, Math.min(1, q)) * 120;
+  return `hsla(${h}, 80%, 40%, ${alpha})`;
+};
+// Knowledge age (mean age of the vehicle and threat items it holds) -> colour.
+SN.ageColour = function (age, maxAge) {
+  if (!Number.isFinite(age)) return "#999";
+  const f = Math.max(0, Math.min(1, age / Math.max(maxAge, 1e-9)));
+  return `hsl(${220 - 220 * f}, 75%, 45%)`;
+};
+
+SN.drawFrame = function (ctx, m, view, c, layers, focus) {
+  const k = Math.max(0, Math.min(m.S - 1, Math.floor(c)));
+  const t = m.times[k] + (Math.min(c, m.S - 1) - k) * ((m.times[k + 1] ?? m.times[k]) - m.times[k]);
+  const stats = { snapshot: k, t, vehicles: 0, alive: 0, destroyed: 0, arrived: 0, obstacles: 0,
+    threats: 0, links: 0, linked: 0, obstructed: 0, routes: 0, trails: 0, articulation: 0 };
+  ctx.save();
+  ctx.clearRect(0, 0, view.w, view.h);
+  ctx.fillStyle = "#fff";
+  ctx.fillRect(0, 0, view.w, view.h);
+  const X = (x) => view.sx(x), Y = (y) => view.sy(y), R = (r) => r * view.scale;
+  const p = { x: 0, y: 0 }, q = { x: 0, y: 0 };
+
+  // --- area ---
+  if (m.raw.area) {
+    const [x0, y0, x1, y1] = m.raw.area;
+    ctx.strokeStyle = "#c8c8c8"; ctx.lineWidth = 1; ctx.setLineDash([]);
+    ctx.strokeRect(X(x0), Y(y1), R(x1 - x0), R(y1 - y0));
+  }
+  // --- obstacles ---
+  if (layers.obstacles) {
+    ctx.fillStyle = "rgba(120,120,120,0.55)"; ctx.strokeStyle = "#505050"; ctx.lineWidth = 1;
+    for (const o of m.obstacles) {
+      ctx.beginPath();
+      if (o.polygon && o.polygon.length > 2) {
+        o.polygon.forEach(([x, y], n) => (n ? ctx.lineTo(X(x), Y(y)) : ctx.moveTo(X(x), Y(y))));
+        ctx.closePath();
+      } else {
+        ctx.arc(X(o.x), Y(o.y), Math.max(R(o.r), 1), 0, 2 * Math.PI);
+      }
+      ctx.fill(); ctx.stroke();
+      stats.obstacles++;
+    }
+  }
+  // --- target (the old one until the change) ---
+  if (layers.target) {
+    const changed = m.targetChange !== null && t >= m.targetChange;
+    for (const tg of m.targets) {
+      const current = tg.kind === "target" ? (m.targetChange === null || changed) : !changed;
+      ctx.beginPath();
+      ctx.arc(X(tg.x), Y(tg.y), Math.max(R(tg.r), 4), 0, 2 * Math.PI);
+      ctx.strokeStyle = "#2ca02c"; ctx.lineWidth = current ? 2.5 : 1.2;
+      ctx.setLineDash(current ? [] : [4, 4]);
+      ctx.stroke();
+      if (current) { ctx.fillStyle = "rgba(44,160,44,0.12)"; ctx.fill(); }
+    }
+    ctx.setLineDash([]);
+    if (m.server) {
+      ctx.fillStyle = "#333";
+      ctx.fillRect(X(m.server.x) - 5, Y(m.server.y) - 5, 10, 10);
+    }
+  }
+  // --- threats: orbits dashed, the threat itself with its kill disc ---
+  if (layers.threats) {
+    ctx.strokeStyle = "rgba(214,39,40,0.6)"; ctx.lineWidth = 1.2; ctx.setLineDash([6, 4]);
+    ctx.beginPath();
+    for (const o of m.orbits) { ctx.moveTo(X(o.x) + R(o.r), Y(o.y)); ctx.arc(X(o.x), Y(o.y), R(o.r), 0, 2 * Math.PI); }
+    ctx.stroke(); ctx.setLineDash([]);
+    const kill = Number(m.params["world.kill_radius"] || 0);
+    ctx.fillStyle = "#d62728";
+    for (let j = 0; j < m.threats; j++) {
+      if (!SN.threatAt(m, j, c, p)) continue;
+      ctx.beginPath();
+      ctx.moveTo(X(p.x), Y(p.y) - 7); ctx.lineTo(X(p.x) + 6, Y(p.y) + 5); ctx.lineTo(X(p.x) - 6, Y(p.y) + 5);
+      ctx.closePath(); ctx.fill();
+      if (kill > 0) {
+        ctx.beginPath(); ctx.arc(X(p.x), Y(p.y), R(kill), 0, 2 * Math.PI);
+        ctx.strokeStyle = "rgba(214,39,40,0.35)"; ctx.stroke();
+      }
+      stats.threats++;
+    }
+  }
+  // --- trails ---
+  if (layers.trails) {
+    const span = m.N > 100 ? 20 : m.S;
+    const k0 = Math.max(0, k - span);
+    ctx.lineWidth = m.N > 100 ? 0.8 : 1.6;
+    for (let h = 0; h < SN.VEHICLE_HUES; h++) {
+      ctx.strokeStyle = SN.vehicleColour(h, m.N > 100 ? 0.35 : 0.7);
+      ctx.beginPath();
+      for (let i = h; i < m.N; i += SN.VEHICLE_HUES) {
+        let open = false;
+        for (let s = k0; s <= k; s++) {
+          const a = (s * m.N + i) * 2;
+          if (m.pos[a] === SN.NO_POSITION || (s > k0 && !m.alive[s * m.N + i] && !m.alive[(s - 1) * m.N + i])) { open = false; continue; }
+          const x = X(m.pos[a] / 100), y = Y(m.pos[a + 1] / 100);
+          if (open) ctx.lineTo(x, y); else { ctx.moveTo(x, y); open = true; }
+        }
+        if (open && SN.positionAt(m, i, c, p)) ctx.lineTo(X(p.x), Y(p.y));
+        stats.trails++;
+      }
+      ctx.stroke();
+    }
+  }
+  // --- links of snapshot k, coloured by the worse direction's success ---
+  let hoveredLink = null;
+  if (layers.links && m.links) {
+    const L = m.links, l0 = L.offsets[k], l1 = L.offsets[k + 1];
+    for (let l = l0; l < l1; l++) {
+      const a = L.ab[2 * l], b = L.ab[2 * l + 1];
+      const pa = SN.nodePosition(m, a, c, p), pb = SN.nodePosition(m, b, c, q);
+      if (!pa || !pb) continue;
+      const v = l * 6, qual = Math.min(L.values[v], L.values[v + 1]);
+      const linked = (L.flags[l] & 1) !== 0, bridge = (L.flags[l] & 2) !== 0;
+      const obstructed = L.values[v + 5] >= SN.OBSTRUCTION_DOMINATES_DB;
+      ctx.beginPath();
+      ctx.moveTo(X(pa.x), Y(pa.y)); ctx.lineTo(X(pb.x), Y(pb.y));
+      if (obstructed) {
+        ctx.strokeStyle = linked ? "rgba(214,39,40,0.9)" : "rgba(214,39,40,0.45)";
+        ctx.setLineDash([5, 4]);
+        stats.obstructed++;
+      } else {
+        ctx.strokeStyle = SN.qualityColour(qual, linked ? 0.85 : 0.25);
+        ctx.setLineDash([]);
+      }
+      ctx.lineWidth = (linked ? 1.6 : 0.7) + (bridge ? 1.6 : 0) + (focus && focus.link === l ? 2 : 0);
+      ctx.stroke();
+      stats.links++;
+      if (linked) stats.linked++;
+      if (focus && focus.link === l) hoveredLink = l;
+    }
+    ctx.setLineDash([]);
+  }
+  // --- DSR routes in use, one colour per flow ---
+  if (layers.routes && m.routes) {
+    ctx.lineWidth = 4; ctx.lineJoin = "round";
+    m.flows.forEach((f, n) => {
+      const paths = m.routes[String(f.id)];
+      const path = paths && paths[k];
+      if (!path || path.length < 2) return;
+      ctx.strokeStyle = SN.FLOW_COLOURS[n % SN.FLOW_COLOURS.length];
+      ctx.globalAlpha = 0.55;
+      ctx.beginPath();
+      let started = false;
+      for (const node of path) {
+        const pn = SN.nodePosition(m, node, c, p);
+        if (!pn) continue;
+        const off = (n - (m.flows.length - 1) / 2) * 3;  // side by side when flows share hops
+        if (started) ctx.lineTo(X(pn.x) + off, Y(pn.y) + off); else { ctx.moveTo(X(pn.x) + off, Y(pn.y) + off); started = true; }
+      }
+      ctx.stroke();
+      ctx.globalAlpha = 1;
+      stats.routes++;
+    });
+  }
+  // --- vehicles: batched by colour; destroyed ones as a red X ---
+  const r = m.N > 200 ? 2.5 : 5;
+  const ageMax = Number(m.params["controller.knowledge_max_age"] || 3);
+  const byColour = new Map();
+  const destroyed = [];
+  for (let i = 0; i < m.N; i++) {
+    if (!SN.positionAt(m, i, c, p)) continue;
+    stats.vehicles++;
+    if (!m.alive[k * m.N + i] || m.destroyedAt[i] <= t) { destroyed.push(X(p.x), Y(p.y)); stats.destroyed++; continue; }
+    stats.alive++;
+    let colour;
+    if (layers.knowledge && m.known) colour = SN.ageColour(m.ages[(k * m.N + i) * 2 + 1], ageMax);
+    else colour = SN.vehicleColour(i);
+    let list = byColour.get(colour);
+    if (!list) byColour.set(colour, (list = []));
+    list.push(X(p.x), Y(p.y), m.arrivedAt[i] <= t ? 1 : 0);
+  }
+  for (const [colour, list] of byColour) {
+    ctx.fillStyle = colour;
+    ctx.beginPath();
+    for (let j = 0; j < list.length; j += 3) { ctx.moveTo(list[j] + r, list[j + 1]); ctx.arc(list[j], list[j + 1], r, 0, 2 * Math.PI); }
+    ctx.fill();
+    ctx.strokeStyle = "#2ca02c"; ctx.lineWidth = 2;
+    ctx.beginPath();
+    let any = false;
+    for (let j = 0; j < list.length; j += 3) {
+      if (list[j + 2]) { ctx.moveTo(list[j] + r + 3, list[j + 1]); ctx.arc(list[j], list[j + 1], r + 3, 0, 2 * Math.PI); any = true; stats.arrived++; }
+    }
+    if (any) ctx.stroke();
+  }
+  if (destroyed.length) {
+    ctx.strokeStyle = "#d62728"; ctx.lineWidth = 2.5;
+    ctx.beginPath();
+    const s = r + 2;
+    for (let j = 0; j < destroyed.length; j += 2) {
+      const x = destroyed[j], y = destroyed[j + 1];
+      ctx.moveTo(x - s, y - s); ctx.lineTo(x + s, y + s); ctx.moveTo(x + s, y - s); ctx.lineTo(x - s, y + s);
+    }
+    ctx.stroke();
+  }
+  // --- articulation points: a black ring ---
+  if (layers.articulation && m.articulation && m.articulation[k]) {
+    ctx.strokeStyle = "#000"; ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    for (const node of m.articulation[k]) {
+      if (!SN.nodePosition(m, node, c, p)) continue;
+      ctx.moveTo(X(p.x) + r + 5, Y(p.y)); ctx.arc(X(p.x), Y(p.y), r + 5, 0, 2 * Math.PI);
+      stats.articulation++;
+    }
+    ctx.stroke();
+  }
+  // --- other events (distress requests, ...): a pulse for 2 snapshots ---
+  if (m.otherEvents.length) {
+    ctx.strokeStyle = "#e6a800"; ctx.lineWidth = 2;
+    const pulse = 2 * (m.raw.snapshot_s || 1);
+    for (const e of m.otherEvents) {
+      if (e.t > t || t - e.t > pulse || !SN.nodePosition(m, e.node, c, p)) continue;
+      ctx.beginPath(); ctx.arc(X(p.x), Y(p.y), r + 8 + 6 * ((t - e.t) / pulse), 0, 2 * Math.PI); ctx.stroke();
+    }
+  }
+  // --- ids ---
+  if (layers.ids && (m.N <= 80 || view.scale > 8)) {
+    ctx.fillStyle = "#111"; ctx.font = "11px sans-serif"; ctx.textBaseline = "bottom";
+    for (let i = 0; i < m.N; i++) {
+      if (!SN.positionAt(m, i, c, p)) continue;
+      const x = X(p.x), y = Y(p.y);
+      if (x < -20 || y < -20 || x > view.w + 20 || y > view.h + 20) continue;
+      ctx.fillText(String(i), x + r + 1, y - r);
+    }
+    if (m.server) ctx.fillText("server " + m.server.id, X(m.server.x) + 7, Y(m.server.y) - 5);
+  }
+  // --- focus ring (hovered or keyboard-selected vehicle) ---
+  if (focus && focus.node !== undefined && focus.node !== null && SN.nodePosition(m, focus.node, c, p)) {
+    ctx.strokeStyle = "#1f5fbf"; ctx.lineWidth = 2;
+    ctx.beginPath(); ctx.arc(X(p.x), Y(p.y), r + 7, 0, 2 * Math.PI); ctx.stroke();
+  }
+  ctx.restore();
+  stats.hoveredLink = hoveredLink;
+  return stats;
+};
+
+// A node's position: a vehicle from the trajectories, the server where it stands.
+SN.nodePosition = function (m, node, c, out) {
+  if (node >= 0 && node < m.N) return SN.positionAt(m, node, c, out);
+  if (m.server && node === m.server.id) { out.x = m.server.x; out.y = m.server.y; return out; }
+  return null;
+};
