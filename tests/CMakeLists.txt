@@ -253,14 +253,15 @@ if(TARGET swarmnet)
   # exit 2 with a message naming the key, and writes no database.
   set(bad_input_tests "")
   file(GLOB bad_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-input/scenario/*
-    ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-input/sweep/* ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-input/plot/*)
+    ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-input/sweep/* ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-input/plot/*
+    ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-input/replay/*)
   list(FILTER bad_files EXCLUDE REGEX "\\.expect$")
   foreach(f IN LISTS bad_files)
     get_filename_component(dir ${f} DIRECTORY)
     get_filename_component(mode ${dir} NAME)
     get_filename_component(name ${f} NAME_WE)
     set(mode_arg run)
-    if(mode MATCHES "^(sweep|plot)$")
+    if(mode MATCHES "^(sweep|plot|replay)$")
       set(mode_arg ${mode})
     endif()
     list(APPEND bad_input_tests bad-input.${mode}.${name})
@@ -293,6 +294,20 @@ if(TARGET swarmnet)
   add_test(NAME cli.swarmnet-commands COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarmnet-commands.sh
     $<TARGET_FILE:swarmnet> ${CMAKE_SOURCE_DIR}/examples/scenarios)
   set_tests_properties(cli.swarmnet-commands PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 600)
+  # swarmnet replay: the page's file, a sweep's index, bad input.
+  add_test(NAME cli.replay COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay-commands.sh
+    $<TARGET_FILE:swarmnet>)
+  set_tests_properties(cli.replay PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 300)
+  # The replay viewer in headless Chromium (tests/browser/; docs/VIEWER.md):
+  # skipped (77, with the reason) where chromium, node or playwright-core are
+  # missing; scripts/test sets SWARMNET_BROWSER_TEST_REQUIRED=1 so it must run.
+  foreach(mode fig2 swarm1000)
+    add_test(NAME browser.replay-${mode}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run-replay-test.sh $<TARGET_FILE:swarmnet>
+        ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser-${mode} ${mode})
+    set_tests_properties(browser.replay-${mode} PROPERTIES SKIP_RETURN_CODE 77 LABELS browser
+      TIMEOUT 900)
+  endforeach()
   if(SWARMNET_HAVE_MPI)
     add_test(NAME mpi.swarmnet-sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarmnet-mpi-sweep.sh
       $<TARGET_FILE:swarmnet> ${MPIEXEC_EXECUTABLE})

@@ -329,7 +329,7 @@ json RunData(results::ResultsDb& db, int64_t run_id, const RunRecord& r) {
                       "WHERE run_id = ?1 ORDER BY snapshot, a, b");
     q.Bind(1, run_id);
     std::vector<int32_t> offsets(S + 1, 0), ab;
-    std::vector<float> values;
+    std::vector<int16_t> values;
     std::vector<uint8_t> flags;
     std::vector<int32_t> per_snapshot(S, 0);
     while (q.Step()) {
@@ -338,18 +338,28 @@ json RunData(results::ResultsDb& db, int64_t run_id, const RunRecord& r) {
       ++per_snapshot[static_cast<size_t>(k)];
       ab.push_back(static_cast<int32_t>(q.Int64(1)));
       ab.push_back(static_cast<int32_t>(q.Int64(2)));
-      for (int col = 3; col <= 8; ++col) values.push_back(static_cast<float>(q.Real(col)));
+      // Int16: success rates in 1e-4, dB in 0.01 dB (within +-327 dB), the
+      // smallest Int16 for NULL; the page turns them back into numbers.
+      for (int col = 3; col <= 8; ++col) {
+        const double v = q.Real(col), scale = col <= 4 ? 1e4 : 1e2;
+        values.push_back(std::isfinite(v) ? static_cast<int16_t>(
+                                                std::clamp(std::lround(v * scale), -32767L, 32767L))
+                                          : int16_t{-32768});
+      }
       const bool linked = !q.IsNull(9) && q.Int64(9) != 0;
       const bool bridge = !q.IsNull(10) && q.Int64(10) != 0;
       flags.push_back(static_cast<uint8_t>((linked ? 1 : 0) | (bridge ? 2 : 0)));
     }
     for (size_t k = 0; k < S; ++k) offsets[k + 1] = offsets[k] + per_snapshot[k];
     if (!flags.empty()) {
-      d["links"] = {{"count", flags.size()},
-                    {"offsets", Encode(offsets)},
-                    {"ab", Encode(ab)},
-                    {"values", Encode(values)},
-                    {"flags", Encode(flags)}};
+      // Node ids as Uint16 when they all fit (every swarm so far), else Int32.
+      const bool narrow =
+          std::all_of(ab.begin(), ab.end(), [](int32_t v) { return v >= 0 && v < 65536; });
+      std::vector<uint16_t> ab16;
+      if (narrow) ab16.assign(ab.begin(), ab.end());
+      d["links"] = {{"count", flags.size()},       {"offsets", Encode(offsets)},
+                    {"ab_bits", narrow ? 16 : 32}, {"ab", narrow ? Encode(ab16) : Encode(ab)},
+                    {"values", Encode(values)},    {"flags", Encode(flags)}};
     }
   }
   if (HasTable(db, "connectivity")) {

@@ -1,6 +1,7 @@
 # One file of the bad-input corpus (tests/cli/bad-input/, docs/TESTING.md):
-#   cmake -DSWARMNET=... -DMODE=run|sweep|plot -DFILE=... -DWORK=DIR -P bad-input.cmake
-# (plot: FILE is the database, and it must come out unchanged)
+#   cmake -DSWARMNET=... -DMODE=run|sweep|plot|replay -DFILE=... -DWORK=DIR -P bad-input.cmake
+# (plot, replay: FILE is the database, and it must come out unchanged; replay
+# must write no page)
 # or one --set override of a built-in scenario:
 #   cmake -DSWARMNET=... -DMODE=set "-DSET=KEY=VALUE" -DKEY=... -DMESSAGE=... -DWORK=DIR -P ...
 # Expects exit code 2 within the timeout (no crash, no hang, no exit 1), a
@@ -45,6 +46,10 @@ else()
     set(command "${SWARMNET}" plot "${FILE}" --out "${WORK}/plots")
     file(SHA256 "${FILE}" hash_before)
   endif()
+  if(MODE STREQUAL "replay")
+    set(command "${SWARMNET}" replay "${FILE}" --out "${WORK}/replay.html")
+    file(SHA256 "${FILE}" hash_before)
+  endif()
   if(MODE STREQUAL "run")
     list(APPEND command --no-progress)
   endif()
@@ -78,10 +83,13 @@ if(NOT where STREQUAL "")
     string(APPEND problems "\n  stderr does not point at ${where}")
   endif()
 endif()
-if(MODE STREQUAL "plot")
+if(MODE MATCHES "^(plot|replay)$")
   file(SHA256 "${FILE}" hash_after)
   if(NOT hash_after STREQUAL hash_before)
-    string(APPEND problems "\n  plot changed ${FILE}")
+    string(APPEND problems "\n  ${MODE} changed ${FILE}")
+  endif()
+  if(EXISTS "${WORK}/replay.html")
+    string(APPEND problems "\n  replay wrote ${WORK}/replay.html")
   endif()
   foreach(suffix "-wal" "-shm" "-journal")
     if(EXISTS "${FILE}${suffix}")

@@ -48,6 +48,8 @@ const std::map<std::string, std::vector<std::string>>& ExpectedColumns() {
       {"faults",
        {"run_id", "rule", "kind", "node", "tx", "rx", "start_s", "end_s", "probability", "bits",
         "ber", "above_fcs", "matched", "dropped", "corrupted", "bits_flipped", "downs", "ups"}},
+      {"knowledge_snapshots", {"run_id", "node", "snapshot", "known", "max_age_s", "mean_age_s"}},
+      {"threat_snapshots", {"run_id", "threat", "snapshot", "t_s", "x", "y"}},
   };
   return columns;
 }
@@ -358,20 +360,59 @@ TEST(ResultsDbFaults, AVersion1FileIsMigratedOnOpen) {
     RunRecord r;
     r.scenario = "from version 1";
     old_run = db.WriteRun(r, "sw", "k1");
-    // Make it what version 1 wrote: no faults table, version 1.
+    // Make it what version 1 wrote: no faults table (nor version 3's), version 1.
     db.Connection().Exec("DROP TABLE faults");
+    db.Connection().Exec("DROP TABLE knowledge_snapshots");
+    db.Connection().Exec("DROP TABLE threat_snapshots");
     db.Connection().Exec("UPDATE meta SET value = '1' WHERE key = 'schema_version'");
     db.Connection().Exec("PRAGMA user_version = 1");
   }
   ResultsDb db(path.str(), kVersion);
-  EXPECT_EQ(db.SchemaVersion(), 2);
+  EXPECT_EQ(db.SchemaVersion(), kSchemaVersion);
   SqliteStatement meta(db.Connection(), "SELECT value FROM meta WHERE key = 'schema_version'");
   ASSERT_TRUE(meta.Step());
-  EXPECT_EQ(meta.Text(0), "2");
+  EXPECT_EQ(meta.Text(0), std::to_string(kSchemaVersion));
   EXPECT_EQ(db.ReadRun(old_run).scenario, "from version 1");
   EXPECT_EQ(db.CompletedKeys("sw"), std::set<std::string>{"k1"});
   const RunRecord r = WithFaults();
   EXPECT_TRUE(SameRecord(db.ReadRun(db.WriteRun(r, "", "")), r));
+}
+
+// Version 3 (viewer part): a version-2 file gains knowledge_snapshots and
+// threat_snapshots on open, keeps its runs, and the new rows round-trip
+// (NaN ages as NULL) through the database and the worker JSON.
+TEST(ResultsDbSchema, MigratesVersion2AndStoresKnowledgeAndThreatSnapshots) {
+  TempPath path(".db");
+  int64_t old_run = 0;
+  {
+    ResultsDb db(path.str(), kVersion);
+    RunRecord r;
+    r.scenario = "from version 2";
+    old_run = db.WriteRun(r, "sw", "k2");
+    db.Connection().Exec("DROP TABLE knowledge_snapshots");
+    db.Connection().Exec("DROP TABLE threat_snapshots");
+    db.Connection().Exec("UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+    db.Connection().Exec("PRAGMA user_version = 2");
+  }
+  ResultsDb db(path.str(), kVersion);
+  EXPECT_EQ(db.SchemaVersion(), 3);
+  EXPECT_EQ(db.ReadRun(old_run).scenario, "from version 2");
+  RunRecord r;
+  r.scenario = "with knowledge";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.knowledge_snapshots = {{0, 0, 3, 1.5, 0.75}, {1, 0, 2, nan, nan}};
+  r.threat_snapshots = {{0, 0, 0.0, 35.0, 30.0}, {0, 1, 1.0, 34.9, 31.2}};
+  const int64_t id = db.WriteRun(r, "", "");
+  EXPECT_TRUE(SameRecord(db.ReadRun(id), r));
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM knowledge_snapshots WHERE max_age_s IS NULL"), 1);
+  EXPECT_TRUE(SameRecord(RunRecordFromJson(ToJson(r)), r));
+  RunRecord other = r;
+  other.threat_snapshots[1].y = 31.3;
+  EXPECT_FALSE(SameRecord(other, r));
+  // A duplicate (node, snapshot) rolls the run back.
+  RunRecord dup = r;
+  dup.knowledge_snapshots.push_back(dup.knowledge_snapshots.front());
+  EXPECT_THROW(db.WriteRun(dup, "", ""), std::runtime_error);
 }
 
 }  // namespace

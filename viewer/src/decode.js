@@ -51,10 +51,16 @@ SN.decode = function (d) {
   }
   if (d.links) {
     const L = d.links;
+    // values: Int16 per link: success a->b, b->a in 1e-4; SNR a->b, b->a,
+    // path loss, obstruction in 0.01 dB; the smallest Int16 is NULL.
+    const q = new Int16Array(SN.bytesOf(L.values).buffer), values = new Float32Array(q.length);
+    for (let j = 0; j < q.length; j++) values[j] = q[j] === -32768 ? NaN : q[j] / (j % 6 < 2 ? 1e4 : 1e2);
     m.links = {
-      count: L.count, offsets: SN.int32Of(L.offsets), ab: SN.int32Of(L.ab),
-      values: SN.float32Of(L.values), flags: SN.bytesOf(L.flags),
+      count: L.count, offsets: SN.int32Of(L.offsets),
+      ab: L.ab_bits === 16 ? new Uint16Array(SN.bytesOf(L.ab).buffer) : SN.int32Of(L.ab),
+      values, flags: SN.bytesOf(L.flags),
     };
+    if (m.links.flags.length !== L.count || values.length !== 6 * L.count) throw new Error("links: sizes disagree with count");
   }
   m.connectivity = d.connectivity || null;
   m.articulation = d.articulation_points || null;

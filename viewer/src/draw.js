@@ -112,34 +112,46 @@ SN.drawFrame = function (ctx, m, view, c, layers, focus) {
       ctx.stroke();
     }
   }
-  // --- links of snapshot k, coloured by the worse direction's success ---
+  // --- links of snapshot k, coloured by the worse direction's success;
+  // batched: one path per style (quality in tenths, up/down, bridge, obstructed) ---
   let hoveredLink = null;
   if (layers.links && m.links) {
     const L = m.links, l0 = L.offsets[k], l1 = L.offsets[k + 1];
+    const groups = new Map();
     for (let l = l0; l < l1; l++) {
-      const a = L.ab[2 * l], b = L.ab[2 * l + 1];
-      const pa = SN.nodePosition(m, a, c, p), pb = SN.nodePosition(m, b, c, q);
+      const pa = SN.nodePosition(m, L.ab[2 * l], c, p), pb = SN.nodePosition(m, L.ab[2 * l + 1], c, q);
       if (!pa || !pb) continue;
       const v = l * 6, qual = Math.min(L.values[v], L.values[v + 1]);
-      const linked = (L.flags[l] & 1) !== 0, bridge = (L.flags[l] & 2) !== 0;
-      const obstructed = L.values[v + 5] >= SN.OBSTRUCTION_DOMINATES_DB;
-      ctx.beginPath();
-      ctx.moveTo(X(pa.x), Y(pa.y)); ctx.lineTo(X(pb.x), Y(pb.y));
-      if (obstructed) {
-        ctx.strokeStyle = linked ? "rgba(214,39,40,0.9)" : "rgba(214,39,40,0.45)";
-        ctx.setLineDash([5, 4]);
-        stats.obstructed++;
-      } else {
-        ctx.strokeStyle = SN.qualityColour(qual, linked ? 0.85 : 0.25);
-        ctx.setLineDash([]);
-      }
-      ctx.lineWidth = (linked ? 1.6 : 0.7) + (bridge ? 1.6 : 0) + (focus && focus.link === l ? 2 : 0);
-      ctx.stroke();
+      const linked = L.flags[l] & 1, bridge = (L.flags[l] >> 1) & 1;
+      const obstructed = L.values[v + 5] >= SN.OBSTRUCTION_DOMINATES_DB ? 1 : 0;
+      const style = obstructed ? `o${linked}${bridge}` : `q${Math.round(Math.max(0, Math.min(1, qual)) * 10)}${linked}${bridge}`;
+      let g = groups.get(style);
+      if (!g) groups.set(style, (g = { qual: Math.round(Math.max(0, Math.min(1, qual)) * 10) / 10, linked, bridge, obstructed, xy: [] }));
+      g.xy.push(X(pa.x), Y(pa.y), X(pb.x), Y(pb.y));
       stats.links++;
       if (linked) stats.linked++;
+      if (obstructed) stats.obstructed++;
       if (focus && focus.link === l) hoveredLink = l;
     }
+    for (const g of groups.values()) {
+      if (g.obstructed) {
+        ctx.strokeStyle = g.linked ? "rgba(214,39,40,0.9)" : "rgba(214,39,40,0.45)";
+        ctx.setLineDash([5, 4]);
+      } else {
+        ctx.strokeStyle = SN.qualityColour(g.qual, g.linked ? 0.85 : 0.25);
+        ctx.setLineDash([]);
+      }
+      ctx.lineWidth = (g.linked ? 1.6 : 0.7) + (g.bridge ? 1.6 : 0);
+      ctx.beginPath();
+      for (let j = 0; j < g.xy.length; j += 4) { ctx.moveTo(g.xy[j], g.xy[j + 1]); ctx.lineTo(g.xy[j + 2], g.xy[j + 3]); }
+      ctx.stroke();
+    }
     ctx.setLineDash([]);
+    if (hoveredLink !== null) {
+      const pa = SN.nodePosition(m, L.ab[2 * hoveredLink], c, p), pb = SN.nodePosition(m, L.ab[2 * hoveredLink + 1], c, q);
+      ctx.strokeStyle = "rgba(31,95,191,0.8)"; ctx.lineWidth = 4;
+      ctx.beginPath(); ctx.moveTo(X(pa.x), Y(pa.y)); ctx.lineTo(X(pb.x), Y(pb.y)); ctx.stroke();
+    }
   }
   // --- DSR routes in use, one colour per flow ---
   if (layers.routes && m.routes) {

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# The replay viewer end to end in headless Chromium (docs/VIEWER.md):
+#
+#   run-replay-test.sh SWARMNET SOURCE_DIR WORK_DIR fig2|swarm1000
+#
+# fig2: records the Fig. 2 run, replays it as recorded (the link, route and
+#   connectivity layers must show as absent), adds the schema-3 connectivity
+#   tables with the stand-in fixture (make-fixture.py links) and replays it
+#   again with those layers; replay-test.mjs checks both pages (console
+#   clean, vehicles/obstacles/threats drawn, play, slider, step, keys, hover)
+#   and saves WORK_DIR/replay-fig2.png.
+# swarm1000: a synthetic 1 000-vehicle, 100-snapshot run (make-fixture.py
+#   swarm) replayed and played for 300 frames; prints the page's size and
+#   the frame times, and fails if a frame takes 250 ms or more to draw on
+#   average (a bound meant to catch a regression to per-vehicle DOM or
+#   unbatched drawing, not a performance claim).
+#
+# Exit 0 pass, 1 fail, 77 skipped: /usr/bin/chromium, node or playwright-core
+# (tests/browser/node_modules, from scripts/install-deps) is missing. With
+# SWARMNET_BROWSER_TEST_REQUIRED=1 (scripts/test sets it) a missing tool is a
+# failure instead.
+set -euo pipefail
+SWARMNET=$1 SRC=$2 WORK=$3 MODE=$4
+HERE="$SRC/tests/browser"
+skip() {
+  if [ "${SWARMNET_BROWSER_TEST_REQUIRED:-0}" = 1 ]; then
+    echo "FAIL: $1 (SWARMNET_BROWSER_TEST_REQUIRED=1)" >&2
+    exit 1
+  fi
+  echo "SKIP: $1"
+  exit 77
+}
+[ -x /usr/bin/chromium ] || skip "no /usr/bin/chromium (Debian package chromium; scripts/install-deps installs it)"
+command -v node >/dev/null || skip "no node (Debian package nodejs; scripts/install-deps installs it)"
+[ -f "$HERE/node_modules/playwright-core/package.json" ] ||
+  skip "no playwright-core in $HERE/node_modules (scripts/install-deps runs npm ci there)"
+command -v sqlite3 >/dev/null || skip "no sqlite3"
+
+rm -rf "$WORK"
+mkdir -p "$WORK"
+cd "$WORK"
+count() { sqlite3 "$1" "$2"; }
+case "$MODE" in
+  fig2)
+    "$SWARMNET" run fig2 --db fig2.db --no-progress >run.txt
+    V=$(count fig2.db "SELECT count(DISTINCT node) FROM trajectories WHERE run_id = 1")
+    O=$(count fig2.db "SELECT count(*) FROM world WHERE run_id = 1 AND kind = 'obstacle'")
+    T=$(count fig2.db "SELECT count(DISTINCT threat) FROM threat_snapshots WHERE run_id = 1")
+    "$SWARMNET" replay fig2.db --out plain.html
+    node "$HERE/replay-test.mjs" plain.html --vehicles "$V" --obstacles "$O" --threats "$T" --links no
+    cp fig2.db fixture.db
+    python3 "$HERE/make-fixture.py" links fixture.db 1
+    "$SWARMNET" replay fixture.db --run 1 --out fixture.html
+    node "$HERE/replay-test.mjs" fixture.html --vehicles "$V" --obstacles "$O" --threats "$T" \
+      --links yes --screenshot "$WORK/replay-fig2.png"
+    ;;
+  swarm1000)
+    "$SWARMNET" run fig2 --set run.duration=1 --db swarm.db --no-progress >run.txt
+    ID=$(python3 "$HERE/make-fixture.py" swarm swarm.db 1000 100)
+    "$SWARMNET" replay swarm.db --run "$ID" --out swarm1000.html
+    echo "page size: $(stat -c %s swarm1000.html) bytes"
+    node "$HERE/replay-test.mjs" swarm1000.html --vehicles 1000 --obstacles 3 --threats 2 \
+      --links yes --measure 300 | tee browser.txt
+    python3 - browser.txt <<'PY'
+import json, sys
+line = [l for l in open(sys.argv[1]) if l.startswith("frame-times ")][0]
+m = json.loads(line.split(" ", 1)[1])
+print(f"mean draw {m['mean_draw_ms']:.1f} ms, worst {m['max_draw_ms']:.1f} ms, "
+      f"mean requestAnimationFrame interval {m['mean_interval_ms']:.1f} ms over {m['frames']} frames")
+sys.exit(0 if m["mean_draw_ms"] < 250 else 1)
+PY
+    ;;
+  *)
+    echo "run-replay-test.sh: unknown mode '$MODE' (allowed: fig2, swarm1000)" >&2
+    exit 2
+    ;;
+esac
