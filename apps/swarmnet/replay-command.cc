@@ -153,8 +153,22 @@ std::string HtmlEscaped(const std::string& text) {
   return out;
 }
 
-// JSON inside <script>: "</" would end the element early; "<\/" is the same
-// JSON string. U+2028/2029 are valid in JSON and in modern JavaScript.
+// Text inside <script>: "</" would end the element early (and "<!--" can
+// change how the rest is parsed). The data is JSON, where '<' occurs only in
+// strings, so every '<' becomes the escape \u003c there; the viewer's own
+// script only needs "</" written as "<\/" (it has it in string literals only).
+std::string JsonInScript(const std::string& json_text) {
+  std::string out;
+  out.reserve(json_text.size());
+  for (char c : json_text) {
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
+  }
+  return out;
+}
+
 std::string ScriptSafe(std::string text) {
   for (size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
     text.replace(at, 2, "<\\/");
@@ -431,7 +445,7 @@ std::string ReplayPage(results::ResultsDb& db, int64_t run_id, const RunRecord& 
               {{"@TITLE@", HtmlEscaped("swarmnet replay: " + r.scenario + " run_id " +
                                        std::to_string(run_id))},
                {"/*@STYLE@*/", assets::kViewerCss},
-               {"@DATA@", ScriptSafe(data.dump(-1, ' ', false, json::error_handler_t::replace))},
+               {"@DATA@", JsonInScript(data.dump(-1, ' ', false, json::error_handler_t::replace))},
                {"/*@SCRIPT@*/", ScriptSafe(assets::kViewerJs)}});
 }
 

@@ -27,6 +27,15 @@ if grep -Eiq '<script[^>]* src=|<link |https?://|<img ' "$P"; then
   fail "the page refers to something outside itself: $(grep -Eio '<script[^>]* src=[^>]*|<link [^>]*|https?://[^ "]*|<img [^>]*' "$P" | head -3)"
 fi
 echo "ok: self-contained page, $(wc -c <"$P") bytes"
+# A stored text that looks like markup stays data: the page still has its
+# two script elements only.
+cp r.db odd.db
+sqlite3 odd.db "UPDATE runs SET scenario = '</script><!--<script>x' WHERE run_id = 1"
+"$SWARMNET" replay odd.db --out odd.html >/dev/null
+N=$(grep -o '</script>' odd.html | wc -l)
+[ "$N" = 2 ] || fail "a scenario name with </script> changed the page's structure ($N script ends)"
+grep -q '&lt;/script&gt;&lt;!--&lt;script&gt;x' odd.html || fail "the title does not escape the scenario name"
+echo "ok: markup in stored text is escaped"
 
 # --- 2. a sweep ---
 cat >s.toml <<'TOML'
