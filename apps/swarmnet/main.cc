@@ -5,6 +5,7 @@
 //   swarmnet sweep examples/scenarios/alg-compare.toml -j 2  # a resumable sweep
 //   swarmnet merge all.db node1.db node2.db                  # one database from several
 //   swarmnet plot results.db --out plots                     # pictures of the latest run
+//   swarmnet replay results.db --out run.html                # watch the latest run
 //   swarmnet <subcommand> --help
 //
 // Exit codes: 0 success (and --help), 2 bad command line (unknown subcommand
@@ -22,6 +23,7 @@
 #include "link-command.h"
 #include "merge-command.h"
 #include "plot-command.h"
+#include "replay-command.h"
 #include "run-command.h"
 #include "scenarios-command.h"
 #include "sweep-command.h"
@@ -48,6 +50,10 @@ constexpr CommandEntry kCommands[] = {
      &swarmnet::cli::MakeScenariosCommand},
     {"plot", "Plot a run (trajectories, throughput) or a sweep (metric vs parameter, 95% CI)",
      &swarmnet::cli::MakePlotCommand},
+    {"replay",
+     "Write a self-contained HTML page that animates a recorded run (or an index of a sweep's "
+     "runs)",
+     &swarmnet::cli::MakeReplayCommand},
 };
 
 std::string SubcommandNames() {

@@ -57,6 +57,8 @@ const std::map<std::string, std::vector<std::string>>& ExpectedColumns() {
         "lambda2_weighted", "bridges", "articulation_points"}},
       {"articulation_points", {"run_id", "snapshot", "node"}},
       {"route_snapshots", {"run_id", "flow_id", "snapshot", "hops", "path"}},
+      {"knowledge_snapshots", {"run_id", "node", "snapshot", "known", "max_age_s", "mean_age_s"}},
+      {"threat_snapshots", {"run_id", "threat", "snapshot", "t_s", "x", "y"}},
   };
   return columns;
 }
@@ -369,8 +371,8 @@ TEST(ResultsDbFaults, AVersion1FileIsMigratedOnOpen) {
     old_run = db.WriteRun(r, "sw", "k1");
     // Make it what version 1 wrote: no faults table (nor version 3's), version 1.
     db.Connection().Exec("DROP TABLE faults");
-    for (const char* t :
-         {"link_snapshots", "connectivity", "articulation_points", "route_snapshots"}) {
+    for (const char* t : {"link_snapshots", "connectivity", "articulation_points", "route_snapshots",
+                          "knowledge_snapshots", "threat_snapshots"}) {
       db.Connection().Exec(std::string("DROP TABLE ") + t);
     }
     db.Connection().Exec("UPDATE meta SET value = '1' WHERE key = 'schema_version'");
@@ -434,9 +436,9 @@ TEST(ResultsDbConnectivity, AVersion2FileIsMigratedOnOpen) {
   {
     ResultsDb db(path.str(), kVersion);
     old_run = db.WriteRun(WithFaults(), "sw", "k2");
-    // Make it what version 2 wrote: no connectivity tables, version 2.
-    for (const char* t :
-         {"link_snapshots", "connectivity", "articulation_points", "route_snapshots"}) {
+    // Make it what version 2 wrote: no version-3 tables, version 2.
+    for (const char* t : {"link_snapshots", "connectivity", "articulation_points", "route_snapshots",
+                          "knowledge_snapshots", "threat_snapshots"}) {
       db.Connection().Exec(std::string("DROP TABLE ") + t);
     }
     db.Connection().Exec("UPDATE meta SET value = '2' WHERE key = 'schema_version'");
@@ -449,6 +451,29 @@ TEST(ResultsDbConnectivity, AVersion2FileIsMigratedOnOpen) {
   EXPECT_EQ(db.CompletedKeys("sw"), std::set<std::string>{"k2"});
   const RunRecord r = WithConnectivity();
   EXPECT_TRUE(SameRecord(db.ReadRun(db.WriteRun(r, "", "")), r));
+}
+
+// Version 3 (viewer part): knowledge_snapshots and threat_snapshots rows
+// round-trip (NaN ages as NULL) through the database and the worker JSON.
+TEST(ResultsDbSchema, StoresKnowledgeAndThreatSnapshots) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), kVersion);
+  RunRecord r;
+  r.scenario = "with knowledge";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.knowledge_snapshots = {{0, 0, 3, 1.5, 0.75}, {1, 0, 2, nan, nan}};
+  r.threat_snapshots = {{0, 0, 0.0, 35.0, 30.0}, {0, 1, 1.0, 34.9, 31.2}};
+  const int64_t id = db.WriteRun(r, "", "");
+  EXPECT_TRUE(SameRecord(db.ReadRun(id), r));
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM knowledge_snapshots WHERE max_age_s IS NULL"), 1);
+  EXPECT_TRUE(SameRecord(RunRecordFromJson(ToJson(r)), r));
+  RunRecord other = r;
+  other.threat_snapshots[1].y = 31.3;
+  EXPECT_FALSE(SameRecord(other, r));
+  // A duplicate (node, snapshot) rolls the run back.
+  RunRecord dup = r;
+  dup.knowledge_snapshots.push_back(dup.knowledge_snapshots.front());
+  EXPECT_THROW(db.WriteRun(dup, "", ""), std::runtime_error);
 }
 
 }  // namespace
