@@ -8,7 +8,9 @@
 
 #include "swarmnet/control/gradient-step.h"
 #include "swarmnet/control/potential-field.h"
+#include "swarmnet/core/geometry/obstacle-set.h"
 #include "swarmnet/core/geometry/obstacle.h"
+#include "swarmnet/core/geometry/segment.h"
 #include "swarmnet/wifi/phy/wifi-mode.h"
 #include "swarmnet/wifi/phy/wifi-phy.h"
 #include "swarmnet/wifi/propagation/log-distance-loss.h"
@@ -90,6 +92,12 @@ FaultRule FaultSpec::ToRule() const {
 }
 
 void SwarmScenario::Validate() const {
+  ValidateSwarmLayout(swarm);
+  if (swarm.vehicles > 0 && vehicles.size() != swarm.vehicles) {
+    Bad("swarm.vehicles", std::to_string(swarm.vehicles) + " but the scenario has " +
+                              std::to_string(vehicles.size()) +
+                              " start positions; GenerateSwarmWorld() makes the world");
+  }
   if (!(area.Width() > 0) || !(area.Height() > 0))
     Bad("world.area", "width and height must be > 0");
   Positive(detection_range, "world.detection_range");
@@ -142,24 +150,30 @@ void SwarmScenario::Validate() const {
       }
     }
   }
+  // The lowest-numbered obstacle containing p, or -1; candidates from the
+  // R-tree (a generated swarm has N vehicles and 2.25 N obstacles).
+  const ObstacleSet index(obs);
+  auto containing = [&](Vec2 p) {
+    int found = -1;
+    index.VisitCorridor(Segment{p, p}, 0, [&](int id) {
+      if ((found < 0 || id < found) && index[id].Contains(p)) found = id;
+    });
+    return found;
+  };
   if (vehicles.empty()) Bad("vehicles", "at least one vehicle is needed");
   for (size_t i = 0; i < vehicles.size(); ++i) {
     const std::string f = "vehicles[" + std::to_string(i) + "]";
     if (!Inside(area, vehicles[i])) Bad(f, Str(vehicles[i]) + " is outside the area");
-    for (size_t k = 0; k < obs.size(); ++k) {
-      if (obs[k].Contains(vehicles[i])) {
-        Bad(f, Str(vehicles[i]) + " is inside world.obstacles[" + std::to_string(k) + "]");
-      }
+    if (const int k = containing(vehicles[i]); k >= 0) {
+      Bad(f, Str(vehicles[i]) + " is inside world.obstacles[" + std::to_string(k) + "]");
     }
   }
   if (!Inside(area, server)) Bad("world.server", Str(server) + " is outside the area");
   // Nothing the vehicles must reach or the server stands on may lie inside an
   // obstacle: the controller never enters one.
   auto outside_obstacles = [&](Vec2 p, const std::string& f) {
-    for (size_t k = 0; k < obs.size(); ++k) {
-      if (obs[k].Contains(p)) {
-        Bad(f, Str(p) + " is inside world.obstacles[" + std::to_string(k) + "]");
-      }
+    if (const int k = containing(p); k >= 0) {
+      Bad(f, Str(p) + " is inside world.obstacles[" + std::to_string(k) + "]");
     }
   };
   outside_obstacles(server, "world.server");

@@ -66,6 +66,31 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
   using S = SwarmScenario;
   static const std::vector<Field<S>> fields = {
       {"name", SN_REF(S, s.name), kAny, "scenario name (runs.scenario)"},
+      {"swarm.vehicles",
+       SN_REF(S, s.swarm.vehicles),
+       {0, 100000},
+       "generated swarm world with this many vehicles (docs/models/swarm-scenario.md); 0: "
+       "the world is given by the other keys"},
+      {"swarm.area_per_vehicle",
+       SN_REF(S, s.swarm.area_per_vehicle),
+       {100, 1e6},
+       "swarm: area per vehicle [m^2] (the paper: 400); the area is a square"},
+      {"swarm.obstacles_per_group",
+       SN_REF(S, s.swarm.obstacles_per_group),
+       {0, 20},
+       "swarm: obstacles per 4 vehicles (the paper: 9)"},
+      {"swarm.threats_per_group",
+       SN_REF(S, s.swarm.threats_per_group),
+       {0, 20},
+       "swarm: threats per 4 vehicles"},
+      {"swarm.flows_per_group",
+       SN_REF(S, s.swarm.flows_per_group),
+       {0, 3},
+       "swarm: flows per group of 4 (two inside the group, one to the next group)"},
+      {"swarm.flow_rate_bps",
+       SN_REF(S, s.swarm.flow_rate_bps),
+       {0, 11e6, true, false},
+       "swarm: offered payload bit rate of each flow [bit/s]"},
       {"world.server", SN_REF(S, s.server), kAny, "command-center node position [m]"},
       {"world.detection_range", SN_REF(S, s.detection_range), kPositive, "sensing range R_d [m]"},
       {"world.kill_radius", SN_REF(S, s.kill_radius), kPositive,
@@ -638,7 +663,36 @@ void ApplyTable(SwarmScenario& s, const toml::table& t, const std::string& prefi
 
 // The controller's slot is the snapshot (SwarmScenario: "step.slot is the
 // control slot (= snapshot length below)").
-void Finalize(SwarmScenario& s) { s.step.slot = Seconds(s.snapshot); }
+void Finalize(SwarmScenario& s) {
+  s.step.slot = Seconds(s.snapshot);
+  // Out-of-range swarm.* values: Validate() reports them under their key.
+  try {
+    GenerateSwarmWorld(s);
+  } catch (const std::invalid_argument&) {
+  }
+}
+
+// What GenerateSwarmWorld() owns when swarm.vehicles > 0: neither printed
+// nor settable then.
+constexpr const char* kGeneratedKeys[] = {
+    "world.area",      "world.server",  "target", "vehicles.starts",
+    "world.obstacles", "world.threats", "flows"};
+bool IsGenerated(std::string_view key) {
+  for (std::string_view g : kGeneratedKeys) {
+    if (key == g || (key.size() > g.size() && key.substr(0, g.size()) == g && key[g.size()] == '.'))
+      return true;
+  }
+  return false;
+}
+bool Printed(const SwarmScenario& s, std::string_view key) {
+  if (s.swarm.vehicles == 0) return key.rfind("swarm.", 0) != 0;
+  return !IsGenerated(key);
+}
+[[noreturn]] void FailGenerated(const std::string& where, const std::string& key) {
+  throw ScenarioError(where + ": " + key +
+                      ": is generated when swarm.vehicles > 0 (docs/models/swarm-scenario.md); "
+                      "allowed: the swarm.* keys, or swarm.vehicles = 0 and the world by hand");
+}
 
 // "key.N.field" into a list item.
 template <class T>
@@ -811,13 +865,16 @@ std::vector<BuiltinScenario> BuiltinScenarios() {
       {"fig3", 3, "paper Fig. 3: as Fig. 2 with larger obstacles (deeper shadowing)"},
       {"fig4", 4, "paper Fig. 4: Algorithm 2 (collaborative knowledge exchange)"},
       {"fig5", 5, "paper Fig. 5: the server changes the target mid-run"},
+      {"swarm", 0,
+       "the Fig. 2 world grown at constant density: swarm.vehicles = N (default 40), "
+       "Algorithm 2 in-band"},
   };
 }
 
 std::optional<SwarmScenario> FindBuiltin(std::string_view name) {
   for (const auto& b : BuiltinScenarios()) {
     if (name == b.name) {
-      SwarmScenario s = PaperScenario(b.figure);
+      SwarmScenario s = b.figure == 0 ? SwarmWorldScenario(40) : PaperScenario(b.figure);
       s.name = b.name;
       return s;
     }
@@ -869,6 +926,7 @@ void ApplySet(SwarmScenario& s, std::string_view assignment) {
   const toml::node& n = *holder.get("v");
   if (key == "base")
     Fail(src, nullptr, key, "base cannot be overridden; name the scenario instead");
+  if (s.swarm.vehicles > 0 && IsGenerated(key)) FailGenerated(src.name, key);
   if (const auto* f = FindField(ScenarioFields(), key)) {
     SetField(s, *f, n, src, key);
   } else if (IsList(key)) {
@@ -956,6 +1014,11 @@ SwarmScenario ParseScenario(std::string_view text, std::string_view source,
   if (t.get("base") == nullptr && t.get("name") == nullptr) s.name = std::string(source);
   KeyLines lines;
   ApplyTable(s, t, "", src, &lines);
+  if (s.swarm.vehicles > 0) {
+    for (const auto& [key, node] : lines) {
+      if (IsGenerated(key)) FailGenerated(Where(src, node), key);
+    }
+  }
   Finalize(s);
   for (const auto& a : sets) ApplySet(s, a);
   ValidateWithLines(s, src, lines);
@@ -984,11 +1047,15 @@ SwarmScenario LoadScenario(const std::string& name_or_path, const std::vector<st
 std::vector<std::pair<std::string, std::string>> EffectiveParams(const SwarmScenario& scenario) {
   SwarmScenario s = scenario;  // the refs need a mutable object
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& f : ScenarioFields()) out.emplace_back(f.key, FormatRef(f.ref(s), false));
-  AppendItems(out, s.obstacles, ObstacleFields(), "world.obstacles");
-  AppendItems(out, s.threats, ThreatFields(), "world.threats");
-  AppendItems(out, s.target_changes, TargetChangeFields(), "target.changes");
-  AppendItems(out, s.flows, FlowFields(), "flows");
+  for (const auto& f : ScenarioFields()) {
+    if (Printed(s, f.key)) out.emplace_back(f.key, FormatRef(f.ref(s), false));
+  }
+  if (s.swarm.vehicles == 0) {
+    AppendItems(out, s.obstacles, ObstacleFields(), "world.obstacles");
+    AppendItems(out, s.threats, ThreatFields(), "world.threats");
+    AppendItems(out, s.target_changes, TargetChangeFields(), "target.changes");
+    AppendItems(out, s.flows, FlowFields(), "flows");
+  }
   AppendItems(out, s.faults, FaultFields(), "faults");
   return out;
 }
@@ -1000,6 +1067,7 @@ std::string ToToml(const SwarmScenario& scenario) {
   std::map<std::string, std::string> bodies;
   for (const auto& f : ScenarioFields()) {
     const std::string key = f.key;
+    if (!Printed(s, key)) continue;
     const size_t dot = key.rfind('.');
     const std::string section = dot == std::string::npos ? "" : key.substr(0, dot);
     const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
@@ -1010,10 +1078,12 @@ std::string ToToml(const SwarmScenario& scenario) {
     if (!section.empty()) out += "\n[" + section + "]\n";
     out += bodies[section];
   }
-  AppendTomlItems(out, s.obstacles, ObstacleFields(), "world.obstacles");
-  AppendTomlItems(out, s.threats, ThreatFields(), "world.threats");
-  AppendTomlItems(out, s.target_changes, TargetChangeFields(), "target.changes");
-  AppendTomlItems(out, s.flows, FlowFields(), "flows");
+  if (s.swarm.vehicles == 0) {
+    AppendTomlItems(out, s.obstacles, ObstacleFields(), "world.obstacles");
+    AppendTomlItems(out, s.threats, ThreatFields(), "world.threats");
+    AppendTomlItems(out, s.target_changes, TargetChangeFields(), "target.changes");
+    AppendTomlItems(out, s.flows, FlowFields(), "flows");
+  }
   AppendTomlItems(out, s.faults, FaultFields(), "faults");
   return out;
 }

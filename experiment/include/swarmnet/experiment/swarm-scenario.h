@@ -83,8 +83,23 @@ struct FaultSpec {
   FaultRule ToRule() const;
 };
 
+// The parametric swarm world (docs/models/swarm-scenario.md): the paper's
+// Fig. 2 setting grown at constant density. vehicles > 0 makes
+// GenerateSwarmWorld() own the area, the server, the target, the
+// obstacles, the threats, the start positions and the flows, drawn from
+// run.seed (not run.run: replications share one world).
+struct SwarmLayoutSpec {
+  uint32_t vehicles = 0;           // 0: the world is given by the other keys
+  double area_per_vehicle = 400;   // m^2 (the paper: 40 m x 40 m for 4)
+  double obstacles_per_group = 9;  // per 4 vehicles
+  double threats_per_group = 1;    // per 4 vehicles
+  uint32_t flows_per_group = 3;    // 0..3: two inside the group, one to the next group
+  double flow_rate_bps = 100e3;    // offered payload bit rate of each flow
+};
+
 struct SwarmScenario {
   std::string name = "custom";
+  SwarmLayoutSpec swarm{};
   // --- world ---
   Rect area{{0, 0}, {40, 40}};
   std::vector<ObstacleSpec> obstacles{};
@@ -152,5 +167,18 @@ struct SwarmScenario {
 // what the paper fixes and what swarmnet chose). figure in {2, 3, 4, 5}:
 // 2 = Algorithm 1; 3 = larger obstacles; 4 = Algorithm 2; 5 = target change.
 SwarmScenario PaperScenario(int figure);
+
+// The `swarm` built-in: Algorithm 2 with in-band exchange, DSR and 802.11b
+// at 2 Mbit/s as in PaperScenario(4), its world generated for `vehicles`
+// vehicles from `seed`.
+SwarmScenario SwarmWorldScenario(uint32_t vehicles, uint64_t seed = 1);
+
+// If scenario.swarm.vehicles > 0, replaces area, server, target (and its
+// changes), obstacles, threats, vehicles and flows with the generated world
+// (deterministic in scenario.swarm and scenario.seed); else does nothing.
+// Throws std::invalid_argument for swarm.* values outside their ranges.
+void GenerateSwarmWorld(SwarmScenario& scenario);
+// The swarm.* ranges (SwarmScenario::Validate asks this first).
+void ValidateSwarmLayout(const SwarmLayoutSpec& swarm);
 
 }  // namespace swarmnet

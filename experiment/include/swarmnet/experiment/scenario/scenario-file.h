@@ -26,7 +26,7 @@ class ScenarioError : public std::runtime_error {
 
 struct BuiltinScenario {
   const char* name;  // "fig2"
-  int figure;        // PaperScenario(figure)
+  int figure;        // PaperScenario(figure); 0: SwarmWorldScenario(40)
   const char* description;
 };
 
