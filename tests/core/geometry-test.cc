@@ -59,6 +59,34 @@ TEST(RectTest, DistanceToSegment) {
   EXPECT_DOUBLE_EQ(r.DistanceTo(Segment{{3, 3}, {5, 1}}), 3 / std::sqrt(2.0));
 }
 
+// The corridor filter's fast test (squared distances) against the exact one:
+// same answer for every box and segment, including segments that graze,
+// touch or pass at exactly the threshold, and degenerate ones.
+TEST(RectTest, WithinDistanceAgreesWithDistanceTo) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-20, 20), w(0, 6);
+  int near_threshold = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const Vec2 lo{u(rng), u(rng)};
+    const Rect r{lo, lo + Vec2{w(rng), w(rng)}};
+    Segment s{{u(rng), u(rng)}, {u(rng), u(rng)}};
+    if (i % 7 == 0) s.b = s.a;     // a point
+    if (i % 11 == 0) s.a = r.max;  // touches a corner
+    if (i % 13 == 0) s = Segment{{r.min.x - 1, r.max.y}, {r.max.x + 1, r.max.y}};  // along an edge
+    const double exact = r.DistanceTo(s);
+    for (double d : {exact, std::nextafter(exact, 0.0), std::nextafter(exact, 1e9), exact * 0.5,
+                     exact * 2, 0.0, 0.3, 2.0}) {
+      if (std::abs(d - exact) < 1e-9 * (1 + exact)) ++near_threshold;
+      ASSERT_EQ(r.WithinDistance(s, d), exact <= d)
+          << "rect (" << r.min.x << ", " << r.min.y << ")-(" << r.max.x << ", " << r.max.y
+          << "), segment (" << s.a.x << ", " << s.a.y << ")-(" << s.b.x << ", " << s.b.y << "), d "
+          << d << ", exact " << exact;
+    }
+    EXPECT_NEAR(r.SquaredDistanceTo(s), exact * exact, 1e-9 * (1 + exact * exact));
+  }
+  EXPECT_GT(near_threshold, 100000);  // the thresholds at the boundary were exercised
+}
+
 TEST(CircleTest, PointQueries) {
   const Obstacle c = Obstacle::Circle({10, 15}, 3);
   EXPECT_TRUE(c.IsCircle());

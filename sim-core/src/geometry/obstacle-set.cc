@@ -59,13 +59,14 @@ int ObstacleSet::Add(Obstacle obstacle) {
 
 void ObstacleSet::VisitCorridorImpl(const Segment& s, double half_width, VisitFn fn,
                                     void* ctx) const {
-  // The box test prunes R-tree nodes; the exact box-to-segment distance then
+  // The box test prunes R-tree nodes; the box-to-segment distance then
   // drops boxes that only meet the corridor's axis-aligned hull (matters for
-  // diagonal links).
+  // diagonal links), from squared distances (Rect::WithinDistance: the same
+  // boxes pass as with DistanceTo, without its hypot calls).
   const BBox hull = ToBox(Rect::Bounding(s).Inflated(half_width));
   index_->tree.query(
       bgi::intersects(hull) && bgi::satisfies([&](const Value& v) {
-        return ToRect(v.first).DistanceTo(s) <= half_width;
+        return ToRect(v.first).WithinDistance(s, half_width);
       }),
       boost::make_function_output_iterator([&](const Value& v) { fn(ctx, v.second); }));
 }

@@ -36,6 +36,14 @@ struct Rect {
   double DistanceTo(Vec2 p) const { return Distance(p, ClampPoint(p)); }
   // Distance from the rectangle to a segment (0 when they meet).
   double DistanceTo(const Segment& s) const;
+  // Squared distance from the rectangle to a segment (0 when they meet),
+  // without square roots: the rectangle's corners to the segment and the
+  // segment's ends to the rectangle, unless a clip test finds them meeting.
+  double SquaredDistanceTo(const Segment& s) const;
+  // DistanceTo(s) <= d, the same answer, decided from SquaredDistanceTo()
+  // except within a relative 1e-7 of d, where DistanceTo() decides (the two
+  // round differently; a filter must not change what passes it).
+  bool WithinDistance(const Segment& s, double d) const;
 
   static constexpr Rect Bounding(const Segment& s) {
     return {{std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y)},
