@@ -289,6 +289,11 @@ if(TARGET swarmnet)
   set_property(TEST ${bad_input_tests} PROPERTY LABELS "cli;bad-input")
   set_property(TEST ${bad_input_tests} PROPERTY TIMEOUT 90)
 
+  # The generated `swarm` world at N = 8 end to end, deterministic byte for byte.
+  add_test(NAME cli.swarm-scenario COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarm-scenario.sh
+    $<TARGET_FILE:swarmnet>)
+  set_tests_properties(cli.swarm-scenario PROPERTIES LABELS cli TIMEOUT 600)
+
   # The swarmnet run/sweep/plot/scenarios subcommands end to end.
   add_test(NAME cli.swarmnet-commands COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarmnet-commands.sh
     $<TARGET_FILE:swarmnet> ${CMAKE_SOURCE_DIR}/examples/scenarios)

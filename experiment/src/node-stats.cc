@@ -6,6 +6,7 @@
 #include "swarmnet/routing/dsr/dsr-counters.h"
 #include "swarmnet/swarm/knowledge-exchange.h"
 #include "swarmnet/swarm/swarm-controller.h"
+#include "swarmnet/wifi/channel/wireless-channel.h"
 #include "swarmnet/wifi/mac/dcf-mac.h"
 #include "swarmnet/wifi/phy/wifi-phy.h"
 
@@ -32,6 +33,11 @@ std::vector<NodeStatLayer> NodeStatLayers() {
                     {}});
   AppendNames(SwarmController::Counters{}, &layers.back().names);
   AppendNames(KnowledgeExchange::Counters{}, &layers.back().names);
+  layers.push_back({"channel",
+                    "WirelessChannel::Counters",
+                    "the server's node (the one channel all nodes share)",
+                    {}});
+  AppendNames(WirelessChannel::Counters{}, &layers.back().names);
   return layers;
 }
 

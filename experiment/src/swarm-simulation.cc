@@ -54,6 +54,7 @@ struct SwarmSimulation::State {
   SwarmController* ctl = nullptr;
   FlowMonitor* monitor = nullptr;
   FaultInjector* faults = nullptr;
+  WirelessChannel* air = nullptr;
   SwarmProgress progress;
   bool ran = false;
 
@@ -130,9 +131,16 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   // as ns-2's basicRate_ and ns-3's NonUnicastMode send them.
   wifi.mac.group_rate_mbps = sc.control_rate_mbps;
   WirelessChannel& air = channel.Create(sim);
+  st.air = &air;
   st.devices = wifi.Install(air, all);
   const auto& devices = st.devices;
-  InternetStackHelper{}.Install(all);
+  InternetStackHelper internet;
+  // 10.0.0.0/24 up to 253 nodes (the paper's scenarios); a larger swarm gets
+  // the shortest prefix its nodes, network and broadcast addresses fit in.
+  while ((uint64_t{1} << (32 - internet.prefix_len)) < uint64_t{all.Size()} + 2) {
+    --internet.prefix_len;
+  }
+  internet.Install(all);
   DsrHelper dsr;
   dsr.config = sc.dsr;
   dsr.Install(all);
@@ -258,6 +266,9 @@ SwarmResult SwarmSimulation::Run(const SwarmProgress& progress) {
   // The controller's counters (whole swarm) sit on the server node's row.
   AddStats(result, n, "control", ctl.GetCounters());
   AddStats(result, n, "control", ctl.Exchange().GetCounters());
+  // The channel's counters (transmissions, receivers reached, cache use)
+  // likewise: the channel is shared by all nodes.
+  AddStats(result, n, "channel", st.air->GetCounters());
   for (size_t i = 0; i < sc.obstacles.size(); ++i) {
     const ObstacleSpec& o = sc.obstacles[i];
     std::string wkt;

@@ -101,8 +101,8 @@ void GenerateSwarmWorld(SwarmScenario& s) {
   s.target = {{0.75 * side, 0.75 * side}, 3 * scale_n * std::sqrt(w.area_per_vehicle / 400)};
   s.target_changes.clear();
 
-  // Groups: one per cell of a k x k grid, row by row from the origin; the
-  // paper's pattern, shrunk when a cell is narrower than 40 m.
+  // Groups: one per cell of a k x k grid from the origin; the paper's
+  // pattern, shrunk when a cell is narrower than 40 m.
   const uint32_t k = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(groups))));
   const double cell = side / k;
   const double shrink = std::min(1.0, cell / kPaperSide);
@@ -110,8 +110,11 @@ void GenerateSwarmWorld(SwarmScenario& s) {
   s.vehicles.reserve(n);
   PointGrid starts(8);
   for (uint32_t v = 0; v < n; ++v) {
-    const uint32_t g = v / kGroupSize;
-    const Vec2 origin{(g % k) * cell, (g / k) * cell};
+    // Row by row, every other row right to left: groups g and g + 1 are
+    // always in neighbouring cells.
+    const uint32_t g = v / kGroupSize, row = g / k;
+    const uint32_t col = row % 2 == 0 ? g % k : k - 1 - g % k;
+    const Vec2 origin{col * cell, row * cell};
     const Vec2 p{origin.x + kStarts[v % kGroupSize].x * shrink,
                  origin.y + kStarts[v % kGroupSize].y * shrink};
     s.vehicles.push_back(p);
@@ -163,15 +166,17 @@ void GenerateSwarmWorld(SwarmScenario& s) {
   }
 
   // Flows as the paper's, per group (vehicle indices a..a+3): a+0 -> a+3 and
-  // a+2 -> a+0 inside the group, a+1 -> the next group's a+2 (the group
-  // itself when there is one), 512 B each. Flows whose ends would be one
-  // vehicle (a last group of 1) are left out.
+  // a+2 -> a+0 inside the group, a+1 -> vehicle 2 of the next group (of the
+  // previous one for the last group, of the group itself when there is one),
+  // a neighbouring cell, 512 B each. Flows whose ends would be one vehicle
+  // (a last group of 1) are left out.
   s.flows.clear();
   uint32_t id = 1;
   for (uint32_t g = 0; g < groups; ++g) {
     const uint32_t a = g * kGroupSize;
     const uint32_t size = std::min(kGroupSize, n - a);
-    const uint32_t next = ((g + 1) % groups) * kGroupSize;
+    const uint32_t other = g + 1 < groups ? g + 1 : (g > 0 ? g - 1 : g);
+    const uint32_t next = other * kGroupSize;
     const uint32_t next_size = std::min(kGroupSize, n - next);
     const uint32_t srcs[3] = {a + 0, a + 2 % size, a + 1 % size};
     const uint32_t dsts[3] = {a + 3 % size, a + 0, next + 2 % next_size};

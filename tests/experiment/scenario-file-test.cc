@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -102,9 +103,111 @@ TEST(ScenarioFile, EffectiveParamsListsEveryDocumentedKey) {
   for (const auto& k : DocumentedKeys()) {
     std::string key = k.key;
     if (const size_t n = key.find(".N."); n != std::string::npos) key.replace(n, 3, ".0.");
-    EXPECT_TRUE(names.count(key)) << key;
+    // The swarm.* keys are listed only when the generator is on (below).
+    EXPECT_EQ(names.count(key), key.rfind("swarm.", 0) == 0 ? 0u : 1u) << key;
   }
   EXPECT_EQ(names.size(), params.size()) << "duplicate parameter names";
+}
+
+// With swarm.vehicles > 0 the params list the swarm.* keys instead of the
+// generated world, and the generated keys cannot be set.
+TEST(SwarmScenario, ParamsListTheGeneratorNotTheWorld) {
+  const SwarmScenario s = SwarmWorldScenario(8);
+  std::set<std::string> names;
+  for (const auto& [k, v] : EffectiveParams(s)) names.insert(k);
+  for (const auto& k : DocumentedKeys()) {
+    if (k.key.rfind("swarm.", 0) == 0) {
+      EXPECT_TRUE(names.count(k.key)) << k.key;
+    }
+  }
+  for (const char* gone : {"world.obstacles.0.center", "vehicles.starts", "flows.0.src",
+                           "target.center", "world.area.max", "world.server"}) {
+    EXPECT_EQ(names.count(gone), 0u) << gone;
+  }
+  EXPECT_THROW(LoadScenario("swarm", {"world.obstacles=[]"}), ScenarioError);
+  EXPECT_THROW(LoadScenario("swarm", {"vehicles.starts=[[1, 1]]"}), ScenarioError);
+  EXPECT_THROW(ParseScenario("base = \"swarm\"\n[target]\nradius = 1\n", "t.toml"), ScenarioError);
+  // Turned off, the world is the user's again.
+  EXPECT_NO_THROW(LoadScenario("swarm", {"swarm.vehicles=0", "vehicles.starts=[[1, 1]]"}));
+}
+
+// N = 4 is the paper's setting: its area, starts, target, server and flows.
+TEST(SwarmScenario, FourVehiclesAreThePapersSetting) {
+  const SwarmScenario s = SwarmWorldScenario(4);
+  const SwarmScenario paper = PaperScenario(4);
+  EXPECT_EQ(s.area, paper.area);
+  EXPECT_EQ(s.vehicles, paper.vehicles);
+  EXPECT_EQ(s.server, paper.server);
+  EXPECT_EQ(s.target.center, paper.target.center);
+  EXPECT_EQ(s.target.radius, paper.target.radius);
+  EXPECT_EQ(s.obstacles.size(), 9u);
+  EXPECT_EQ(s.threats.size(), 1u);
+  ASSERT_EQ(s.flows.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.flows[i].src, paper.flows[i].src) << i;
+    EXPECT_EQ(s.flows[i].dst, paper.flows[i].dst) << i;
+    EXPECT_EQ(s.flows[i].rate_bps, 100e3);
+  }
+  EXPECT_EQ(s.algorithm, 2);
+  EXPECT_EQ(s.exchange, ExchangeMode::kInband);
+}
+
+// Constant density, nothing overlapping, reproducible from the seed, and a
+// --show file that rebuilds the same world.
+TEST(SwarmScenario, GeneratedWorldScalesAndIsReproducible) {
+  for (uint32_t n : {1u, 7u, 40u, 1000u}) {
+    const SwarmScenario s = SwarmWorldScenario(n);
+    EXPECT_NO_THROW(s.Validate()) << n;
+    ASSERT_EQ(s.vehicles.size(), n);
+    EXPECT_NEAR(s.area.Width() * s.area.Height(), 400.0 * n, 1e-6 * n);
+    // At most a few of round(9 N / 4) find no place.
+    const double want = std::round(9.0 * n / 4);
+    EXPECT_LE(static_cast<double>(s.obstacles.size()), want);
+    EXPECT_GE(static_cast<double>(s.obstacles.size()), 0.98 * want) << n;
+    for (size_t i = 0; i < s.obstacles.size(); ++i) {
+      for (size_t j = 0; j < i; ++j) {
+        const double gap = Distance(s.obstacles[i].center, s.obstacles[j].center) -
+                           s.obstacles[i].radius - s.obstacles[j].radius;
+        ASSERT_GE(gap, 1.0) << "obstacles " << i << " and " << j << " at N = " << n;
+      }
+      for (const Vec2& p : s.vehicles) {
+        ASSERT_GE(Distance(s.obstacles[i].center, p), s.obstacles[i].radius + 1.0);
+      }
+    }
+    // Flows: three per group of 4, ends distinct and within the swarm.
+    for (const FlowSpec& f : s.flows) {
+      EXPECT_NE(f.src, f.dst);
+      EXPECT_LT(f.dst, n);
+    }
+    if (n == 1000) {
+      EXPECT_EQ(s.flows.size(), 750u);
+    }
+    const SwarmScenario again = SwarmWorldScenario(n);
+    EXPECT_EQ(EffectiveParams(again), EffectiveParams(s));
+    EXPECT_EQ(ToToml(again), ToToml(s));
+    ASSERT_EQ(again.obstacles.size(), s.obstacles.size());
+    for (size_t i = 0; i < s.obstacles.size(); ++i) {
+      EXPECT_EQ(again.obstacles[i].center, s.obstacles[i].center);
+    }
+    const SwarmScenario back = ParseScenario(ToToml(s), "back.toml");
+    EXPECT_EQ(EffectiveParams(back), EffectiveParams(s));
+    ASSERT_EQ(back.obstacles.size(), s.obstacles.size());
+    for (size_t i = 0; i < s.obstacles.size(); ++i) {
+      EXPECT_EQ(back.obstacles[i].center, s.obstacles[i].center);
+    }
+  }
+  const SwarmScenario a = SwarmWorldScenario(40, 1), b = SwarmWorldScenario(40, 2);
+  EXPECT_NE(a.obstacles[0].center, b.obstacles[0].center);
+  // run.run does not move the world: replications fly the same one.
+  SwarmScenario r = *FindBuiltin("swarm");
+  ApplySet(r, "run.run=5");
+  EXPECT_EQ(r.obstacles[0].center, a.obstacles[0].center);
+  // A C++ user who sets swarm.vehicles must generate the world.
+  SwarmScenario raw = PaperScenario(4);
+  raw.swarm.vehicles = 10;
+  EXPECT_THROW(raw.Validate(), std::invalid_argument);
+  GenerateSwarmWorld(raw);
+  EXPECT_NO_THROW(raw.Validate());
 }
 
 TEST(ScenarioFile, BaseStartsFromABuiltin) {
