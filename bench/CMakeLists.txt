@@ -16,3 +16,8 @@ endforeach()
 add_executable(hold-model hold-model.cc)
 target_link_libraries(hold-model PRIVATE swarmnet::swarmnet)
 swarmnet_warnings(hold-model)
+
+# One swarm run without the database, for callgrind (docs/PERFORMANCE.md).
+add_executable(swarm-run swarm-run.cc)
+target_link_libraries(swarm-run PRIVATE swarmnet::swarmnet)
+swarmnet_warnings(swarm-run)

@@ -73,6 +73,7 @@ EXCEPTIONS = [
     ("scripts/fuzz", "*", "builds with clang and fuzzes for minutes", "script"),
     ("scripts/compare-outputs", "*", "builds another revision", "script"),
     ("scripts/reproduce-figures", "*", "100 full runs of the paper's figures (minutes)", "script"),
+    ("scripts/bench-swarm", "*", "the swarm scaling benchmark (minutes to hours)", "script"),
     ("cmake", "*", "configures, builds or installs a tree (minutes)", "cmake"),
     ("mpiexec", "*", "starts MPI ranks; ctest mpi.* runs the MPI sweep", "launcher"),
     ("mpirun", "*", "starts MPI ranks; ctest mpi.* runs the MPI sweep", "launcher"),

@@ -127,8 +127,12 @@ TEST(SwarmScenario, ParamsListTheGeneratorNotTheWorld) {
   EXPECT_THROW(LoadScenario("swarm", {"world.obstacles=[]"}), ScenarioError);
   EXPECT_THROW(LoadScenario("swarm", {"vehicles.starts=[[1, 1]]"}), ScenarioError);
   EXPECT_THROW(ParseScenario("base = \"swarm\"\n[target]\nradius = 1\n", "t.toml"), ScenarioError);
-  // Turned off, the world is the user's again.
-  EXPECT_NO_THROW(LoadScenario("swarm", {"swarm.vehicles=0", "vehicles.starts=[[1, 1]]"}));
+  // Turned off, the world is the user's again (the generated one stays
+  // until replaced, and Validate() holds it to the new starts).
+  EXPECT_THROW(LoadScenario("swarm", {"swarm.vehicles=0", "vehicles.starts=[[1, 1]]"}),
+               ScenarioError);
+  EXPECT_NO_THROW(
+      LoadScenario("swarm", {"swarm.vehicles=0", "vehicles.starts=[[1, 1]]", "flows=[]"}));
 }
 
 // N = 4 is the paper's setting: its area, starts, target, server and flows.
