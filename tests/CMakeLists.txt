@@ -304,6 +304,10 @@ if(TARGET swarmnet)
   add_test(NAME cli.swarmnet-merge COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarmnet-merge.sh
     $<TARGET_FILE:swarmnet> 12 7)
   set_tests_properties(cli.swarmnet-merge PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 600)
+  # The generated `swarm` world at N = 8 end to end, deterministic byte for byte.
+  add_test(NAME cli.swarm-scenario COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarm-scenario.sh
+    $<TARGET_FILE:swarmnet>)
+  set_tests_properties(cli.swarm-scenario PROPERTIES LABELS cli TIMEOUT 600)
 
   # The swarmnet run/sweep/plot/scenarios subcommands end to end.
   add_test(NAME cli.swarmnet-commands COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/swarmnet-commands.sh
