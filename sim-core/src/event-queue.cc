@@ -4,6 +4,14 @@
 
 namespace swarmnet {
 
+uint32_t EventQueue::NewSlot() {
+  if (slot_count_ > kSlotMask) ThrowTooMany();
+  if (slot_count_ == chunks_.size() * kChunkSize) {
+    chunks_.push_back(std::make_unique<Slot[]>(kChunkSize));
+  }
+  return slot_count_++;
+}
+
 bool EventQueue::Cancel(EventId id) {
   if (!IsPending(id)) return false;
   Slot& s = SlotAt(id.slot);
@@ -31,9 +39,9 @@ void EventQueue::HeapPop() {
   // the bottom, so it rarely climbs: fewer comparisons than a classic sift-down.
   const Entry last = heap_.back();
   heap_.pop_back();
-  const size_t n = heap_.size();
+  const size_t n = HeapSize();
   if (n == 0) return;
-  Entry* h = heap_.data();
+  Entry* h = Heap();
   size_t i = 0;
   for (;;) {
     const size_t first = i * kArity + 1;
@@ -69,9 +77,9 @@ void EventQueue::SiftDown(size_t i) {
   // on purpose: one shared helper (tried, as a bool-returning inline
   // function) cost 1.2 % more instructions on the hold model (callgrind,
   // 572.4 M -> 579.0 M for 10^6 events at N = 10^4).
-  const size_t n = heap_.size();
-  const Entry e = heap_[i];
-  Entry* h = heap_.data();
+  const size_t n = HeapSize();
+  Entry* h = Heap();
+  const Entry e = h[i];
   for (;;) {
     const size_t first = i * kArity + 1;
     size_t best;
@@ -93,18 +101,19 @@ void EventQueue::SiftDown(size_t i) {
 }
 
 void EventQueue::PurgeStale() {
-  size_t out = 0;
-  for (const Entry& e : heap_) {
-    if (!IsStale(e)) heap_[out++] = e;
+  size_t out = kPad;
+  for (size_t k = kPad; k < heap_.size(); ++k) {
+    if (!IsStale(heap_[k])) heap_[out++] = heap_[k];
   }
   heap_.resize(out);
   stale_ = 0;
-  if (heap_.size() < 2) return;
-  for (size_t i = (heap_.size() - 2) / kArity + 1; i-- > 0;) SiftDown(i);
+  if (HeapSize() < 2) return;
+  for (size_t i = (HeapSize() - 2) / kArity + 1; i-- > 0;) SiftDown(i);
 }
 
 void EventQueue::Clear() {
-  for (const Entry& e : heap_) {
+  for (size_t k = kPad; k < heap_.size(); ++k) {
+    const Entry& e = heap_[k];
     Slot& s = SlotAt(e.Slot());
     if (s.order == e.order) {
       s.order = 0;
@@ -112,7 +121,7 @@ void EventQueue::Clear() {
       free_.push_back(e.Slot());
     }
   }
-  heap_.clear();
+  heap_.resize(kPad);
   live_ = 0;
   stale_ = 0;
 }

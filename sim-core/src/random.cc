@@ -1,7 +1,6 @@
 #include "swarmnet/core/random.h"
 
 #include <boost/random/bernoulli_distribution.hpp>
-#include <boost/random/exponential_distribution.hpp>
 #include <boost/random/normal_distribution.hpp>
 #include <boost/random/uniform_01.hpp>
 #include <boost/random/uniform_int_distribution.hpp>
@@ -49,9 +48,8 @@ double RandomStream::Uniform(double lo, double hi) {
   return boost::random::uniform_real_distribution<double>(lo, hi)(engine_);
 }
 
-double RandomStream::Exponential(double mean) {
-  if (!(mean > 0)) throw std::invalid_argument("RandomStream::Exponential: need mean > 0");
-  return boost::random::exponential_distribution<double>(1.0 / mean)(engine_);
+void RandomStream::ThrowBadMean() {
+  throw std::invalid_argument("RandomStream::Exponential: need mean > 0");
 }
 
 double RandomStream::Normal(double mean, double stddev) {

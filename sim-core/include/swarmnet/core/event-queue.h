@@ -7,6 +7,9 @@
 //   sifting moves small structs only and callbacks run in place.
 // - A 4-ary heap is half as deep as a binary one, and its four children share
 //   a cache line, which beats binary heaps and tree maps for the hold model.
+//   The key array starts on a 64-byte boundary with three padding keys in
+//   front, so that each group of four children is exactly one cache line
+//   (without the padding every group straddled two).
 // - Cancel frees the slot at once and leaves a stale key in the heap that is
 //   skipped when popped (its order key no longer matches the slot's). Stale keys
 //   are purged when they outnumber live ones, bounding memory.
@@ -19,6 +22,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <utility>
 #include <vector>
 
@@ -38,7 +42,7 @@ class EventQueue {
   EventQueue& operator=(const EventQueue&) = delete;
 
   template <class F>
-  EventId Insert(Time t, F&& f) {
+  [[gnu::always_inline]] EventId Insert(Time t, F&& f) {
     if (last_seq_ == kMaxSeq) [[unlikely]]
       ThrowTooMany();
     const uint32_t slot = AllocSlot();
@@ -62,7 +66,7 @@ class EventQueue {
   // Time of the earliest live event; the queue must not be empty.
   Time NextTime() {
     DropStaleTop();
-    return Time::FromNanoSeconds(heap_.front().time);
+    return Time::FromNanoSeconds(Top().time);
   }
 
   // Removes the earliest live event and runs it. The callback runs in its
@@ -71,7 +75,7 @@ class EventQueue {
   template <class BeforeRun>
   void PopAndRun(BeforeRun&& before_run) {
     DropStaleTop();
-    const Entry top = heap_.front();
+    const Entry top = Top();
     HeapPop();
     --live_;
     Slot& s = SlotAt(top.Slot());
@@ -86,7 +90,7 @@ class EventQueue {
   void Clear();
 
   // Heap keys including stale (cancelled) ones; for tests and benchmarks.
-  size_t HeapSizeForTesting() const { return heap_.size(); }
+  size_t HeapSizeForTesting() const { return HeapSize(); }
 
  private:
   // 16 bytes: `order` = insertion counter << kSlotBits | slot. Laid out so
@@ -117,48 +121,68 @@ class EventQueue {
   static constexpr uint32_t kChunkBits = 10;  // 1024 slots per chunk
   static constexpr uint32_t kChunkSize = 1u << kChunkBits;
   static constexpr size_t kArity = 4;
+  // Heap entry i is heap_[kPad + i]: the children of i, 4i+1..4i+4, are then
+  // heap_[4(i+1)..4(i+1)+3], bytes 64(i+1).. of a 64-byte aligned buffer.
+  static constexpr size_t kPad = kArity - 1;
+  static_assert(sizeof(Entry) * kArity == 64, "a group of children fills one cache line");
+  template <class T>
+  struct CacheLineAllocator {
+    using value_type = T;
+    CacheLineAllocator() = default;
+    template <class U>
+    CacheLineAllocator(const CacheLineAllocator<U>&) {}
+    T* allocate(size_t n) {
+      return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{64}));
+    }
+    void deallocate(T* p, size_t n) { ::operator delete (p, n * sizeof(T), std::align_val_t{64}); }
+    friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
+  };
+  Entry* Heap() { return heap_.data() + kPad; }
+  size_t HeapSize() const { return heap_.size() - kPad; }
+  const Entry& Top() const { return heap_[kPad]; }
 
   Slot& SlotAt(uint32_t i) { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
   const Slot& SlotAt(uint32_t i) const { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
 
-  uint32_t AllocSlot() {
-    if (!free_.empty()) {
+  // The hot path (a free slot) inline, the growth out of line: with the
+  // growth inline GCC stopped inlining the insertion into callers.
+  [[gnu::always_inline]] uint32_t AllocSlot() {
+    if (!free_.empty()) [[likely]] {
       const uint32_t s = free_.back();
       free_.pop_back();
       return s;
     }
-    if (slot_count_ > kSlotMask) ThrowTooMany();
-    if (slot_count_ == chunks_.size() * kChunkSize) {
-      chunks_.push_back(std::make_unique<Slot[]>(kChunkSize));
-    }
-    return slot_count_++;
+    return NewSlot();
   }
+  uint32_t NewSlot();
 
   bool IsStale(const Entry& e) const { return SlotAt(e.Slot()).order != e.order; }
   void DropStaleTop() {
-    while (IsStale(heap_.front())) {
+    while (IsStale(Top())) {
       HeapPop();
       --stale_;
     }
   }
 
-  void HeapPush(Entry e) {
-    size_t i = heap_.size();
+  [[gnu::always_inline]] void HeapPush(Entry e) {
+    size_t i = HeapSize();
     heap_.push_back(e);
+    Entry* h = Heap();
     while (i > 0) {
       const size_t parent = (i - 1) / kArity;
-      if (!Less(e, heap_[parent])) break;
-      heap_[i] = heap_[parent];
+      if (!Less(e, h[parent])) break;
+      h[i] = h[parent];
       i = parent;
     }
-    heap_[i] = e;
+    h[i] = e;
   }
   void HeapPop();
   [[noreturn]] static void ThrowTooMany();
   void SiftDown(size_t i);
   void PurgeStale();
 
-  std::vector<Entry> heap_;
+  std::vector<Entry, CacheLineAllocator<Entry>> heap_ =
+      std::vector<Entry, CacheLineAllocator<Entry>>(kPad);
   std::vector<std::unique_ptr<Slot[]>> chunks_;
   std::vector<uint32_t> free_;
   uint32_t slot_count_ = 0;

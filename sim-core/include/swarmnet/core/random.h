@@ -14,6 +14,7 @@
 // realistic number of streams and draws is vanishingly unlikely.
 #pragma once
 
+#include <boost/random/exponential_distribution.hpp>
 #include <cstdint>
 #include <limits>
 #include <string_view>
@@ -53,7 +54,13 @@ class RandomStream {
 
   double Uniform();                      // [0, 1)
   double Uniform(double lo, double hi);  // [lo, hi)
-  double Exponential(double mean);       // mean > 0
+  // mean > 0. Inline: it is on the hold model's path (one draw per event)
+  // and on every backoff; the distribution is Boost's, as before.
+  double Exponential(double mean) {
+    if (!(mean > 0)) [[unlikely]]
+      ThrowBadMean();
+    return boost::random::exponential_distribution<double>(1.0 / mean)(engine_);
+  }
   double Normal(double mean, double stddev);
   int64_t Integer(int64_t lo, int64_t hi);  // inclusive [lo, hi]
   bool Bernoulli(double p);
@@ -62,6 +69,7 @@ class RandomStream {
   Xoshiro256pp& Engine() { return engine_; }
 
  private:
+  [[noreturn]] static void ThrowBadMean();
   Xoshiro256pp engine_;
 };
 
