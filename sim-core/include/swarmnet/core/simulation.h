@@ -16,7 +16,11 @@
 #include <vector>
 
 #include "swarmnet/core/event-id.h"
+#ifdef SWARMNET_EVENT_QUEUE_CALENDAR
+#include "swarmnet/core/calendar-event-queue.h"
+#else
 #include "swarmnet/core/event-queue.h"
+#endif
 #include "swarmnet/core/log.h"
 #include "swarmnet/core/node.h"
 #include "swarmnet/core/packet.h"
@@ -124,7 +128,13 @@ class Simulation {
   // Declared before what it may hold references to... and cleared explicitly
   // in the destructor, so pending callbacks release their captures while
   // nodes and objects still exist.
+  // The queue type is chosen at configure time (-DSWARMNET_EVENT_QUEUE=heap
+  // or calendar); both pop in the same order, so results do not depend on it.
+#ifdef SWARMNET_EVENT_QUEUE_CALENDAR
+  CalendarEventQueue queue_;
+#else
   EventQueue queue_;
+#endif
   std::vector<std::unique_ptr<SimObject>> objects_;
   std::vector<std::unique_ptr<Node>> nodes_;
 };
