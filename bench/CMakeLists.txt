@@ -8,11 +8,17 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*-bench.cc
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE swarmnet::swarmnet swarmnet_test_support benchmark::benchmark benchmark::benchmark_main)
+  # The event-queue benchmarks use sim-core alone: they build without the stack.
+  if(name STREQUAL "event-queue-bench")
+    set(libs swarmnet::core)
+  else()
+    set(libs swarmnet::swarmnet)
+  endif()
+  target_link_libraries(${name} PRIVATE ${libs} swarmnet_test_support benchmark::benchmark benchmark::benchmark_main)
   swarmnet_warnings(${name})
 endforeach()
 
 # Fixed-work driver for callgrind instruction counts.
 add_executable(hold-model hold-model.cc)
-target_link_libraries(hold-model PRIVATE swarmnet::swarmnet)
+target_link_libraries(hold-model PRIVATE swarmnet::core)
 swarmnet_warnings(hold-model)

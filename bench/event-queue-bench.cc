@@ -13,6 +13,8 @@
 
 #include "alloc-counter.h"
 #include "radix-event-queue.h"
+#include "swarmnet/core/calendar-event-queue.h"
+#include "swarmnet/core/event-queue.h"
 #include "swarmnet/core/simulation.h"
 
 namespace swarmnet {
@@ -29,7 +31,7 @@ void ReportAllocs(benchmark::State& state, uint64_t allocs, uint64_t events) {
   state.SetItemsProcessed(static_cast<int64_t>(events));
 }
 
-// --- swarmnet: Simulation (4-ary heap + slots + lazy cancel) ---------------
+// --- swarmnet: Simulation (the queue chosen by SWARMNET_EVENT_QUEUE) --------
 struct HoldEvent {
   Simulation* sim;
   RandomStream* rng;
@@ -59,9 +61,11 @@ void BM_Hold_Simulation(benchmark::State& state) {
 }
 BENCHMARK(BM_Hold_Simulation)->Arg(100)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
-// --- the queue alone (no Simulation), and alternative 0: the same slots and
-// callbacks over a radix heap (bench/radix-event-queue.h), measured and not
-// adopted.
+// --- the queue alone (no Simulation): the default 4-ary heap, the calendar
+// queue (swarmnet/core/calendar-event-queue.h, selectable behind Simulation
+// with -DSWARMNET_EVENT_QUEUE=calendar), and alternative 0: the same slots
+// and callbacks over a radix heap (bench/radix-event-queue.h), measured and
+// not adopted.
 template <class Queue>
 struct QueueHoldEvent {
   Queue* q;
@@ -89,6 +93,12 @@ void BM_Hold_SlotQueue(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_Hold_SlotQueue, EventQueue)
     ->Name("BM_Hold_FourAryHeap")
+    ->Arg(100)
+    ->Arg(10000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Hold_SlotQueue, CalendarEventQueue)
+    ->Name("BM_Hold_Calendar")
     ->Arg(100)
     ->Arg(10000)
     ->Arg(1000000)

@@ -73,6 +73,8 @@ EXCEPTIONS = [
     ("scripts/fuzz", "*", "builds with clang and fuzzes for minutes", "script"),
     ("scripts/compare-outputs", "*", "builds another revision", "script"),
     ("scripts/reproduce-figures", "*", "100 full runs of the paper's figures (minutes)", "script"),
+    ("scripts/bench-event-queue", "*", "Google Benchmark and callgrind runs of the hold model "
+     "(tens of minutes)", "script"),
     ("cmake", "*", "configures, builds or installs a tree (minutes)", "cmake"),
     ("mpiexec", "*", "starts MPI ranks; ctest mpi.* runs the MPI sweep", "launcher"),
     ("mpirun", "*", "starts MPI ranks; ctest mpi.* runs the MPI sweep", "launcher"),
