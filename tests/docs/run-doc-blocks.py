@@ -78,6 +78,8 @@ EXCEPTIONS = [
     ("scripts/contour-following", "*", "160 full runs of Figs. 2-5, both step methods (minutes)",
      "script"),
     ("scripts/bench-swarm", "*", "the swarm scaling benchmark (minutes to hours)", "script"),
+    ("scripts/bench-event-queue", "*", "Google Benchmark and callgrind runs of the hold model "
+     "(tens of minutes)", "script"),
     ("cmake", "*", "configures, builds or installs a tree (minutes)", "cmake"),
     ("mpiexec", "*", "starts MPI ranks; ctest mpi.* runs the MPI sweep", "launcher"),
     ("mpirun", "*", "starts MPI ranks; ctest mpi.* runs the MPI sweep", "launcher"),
