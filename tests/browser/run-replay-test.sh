@@ -4,9 +4,9 @@
 #   run-replay-test.sh SWARMNET SOURCE_DIR WORK_DIR fig2|swarm1000
 #
 # fig2: records the Fig. 2 run, replays it as recorded (the link, route and
-#   connectivity layers must show as absent), adds the schema-3 connectivity
-#   tables with the stand-in fixture (make-fixture.py links) and replays it
-#   again with those layers; replay-test.mjs checks both pages (console
+#   connectivity layers must show as absent), records it again with the link
+#   graph on (connectivity.enabled, record_links) and replays that with those
+#   layers; replay-test.mjs checks both pages (console
 #   clean, vehicles/obstacles/threats drawn, play, slider, step, keys, hover)
 #   and saves WORK_DIR/replay-fig2.png.
 # swarm1000: a synthetic 1 000-vehicle, 100-snapshot run (make-fixture.py
@@ -48,10 +48,13 @@ case "$MODE" in
     T=$(count fig2.db "SELECT count(DISTINCT threat) FROM threat_snapshots WHERE run_id = 1")
     "$SWARMNET" replay fig2.db --out plain.html
     node "$HERE/replay-test.mjs" plain.html --vehicles "$V" --obstacles "$O" --threats "$T" --links no
-    cp fig2.db fixture.db
-    python3 "$HERE/make-fixture.py" links fixture.db 1
-    "$SWARMNET" replay fixture.db --run 1 --out fixture.html
-    node "$HERE/replay-test.mjs" fixture.html --vehicles "$V" --obstacles "$O" --threats "$T" \
+    # The same run with the link graph recorded (connectivity.*): the link,
+    # route and connectivity layers from the simulator's own tables.
+    "$SWARMNET" run fig2 --set connectivity.enabled=true --set connectivity.record_links=true \
+      --db links.db --no-progress >run-links.txt
+    [ "$(count links.db "SELECT count(*) FROM connectivity")" -gt 0 ] || { echo "FAIL: no connectivity rows" >&2; exit 1; }
+    "$SWARMNET" replay links.db --run 1 --out links.html
+    node "$HERE/replay-test.mjs" links.html --vehicles "$V" --obstacles "$O" --threats "$T" \
       --links yes --screenshot "$WORK/replay-fig2.png"
     ;;
   swarm1000)
