@@ -50,6 +50,15 @@ void WirelessChannel::Attach(WifiPhy& phy, MobilityModel& mobility, double anten
   grid_.Update(static_cast<uint32_t>(i), p);
 }
 
+void WirelessChannel::SetAltitude(const WifiPhy& phy, double altitude_m) {
+  if (!(altitude_m >= 0) || !std::isfinite(altitude_m)) {
+    throw std::invalid_argument("WirelessChannel::SetAltitude: altitude must be finite and >= 0 m");
+  }
+  ends_[IndexOf(phy)].altitude_m = altitude_m;
+  // The cache keys a link by its two horizontal positions only.
+  loss_cache_.Clear();
+}
+
 NetDevice& WirelessChannel::GetDevice(size_t i) const {
   NetDevice* d = ends_.at(i).device;
   if (d == nullptr) throw std::logic_error("WirelessChannel: PHY has no NetDevice");
@@ -112,7 +121,9 @@ double WirelessChannel::LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx) {
                       ends_[tx].height_m,
                       ends_[rx].height_m,
                       ends_[tx].phy->NodeId(),
-                      ends_[rx].phy->NodeId()};
+                      ends_[rx].phy->NodeId(),
+                      ends_[tx].altitude_m,
+                      ends_[rx].altitude_m};
   if (!cacheable_) return loss_->LossDb(link, frequency_hz_);
   bool found = false;
   LinkLossCache::Entry& c =

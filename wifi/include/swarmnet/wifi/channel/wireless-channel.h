@@ -54,6 +54,11 @@ class WirelessChannel : public Channel, public SimObject {
 
   // Attaches a PHY located by `mobility` (both must outlive the channel).
   void Attach(WifiPhy& phy, MobilityModel& mobility, double antenna_height_m = 1.5);
+  // Makes an attached PHY airborne at `altitude_m` (> 0; 0 returns it to the
+  // ground): its links use the 3D distance and have no obstruction loss
+  // (LinkEnds::Airborne). Cached losses of its links are dropped.
+  void SetAltitude(const WifiPhy& phy, double altitude_m);
+  double Altitude(const WifiPhy& phy) const { return ends_.at(IndexOf(phy)).altitude_m; }
 
   // Channel interface (device-level access is through the wifi devices).
   size_t DeviceCount() const override { return ends_.size(); }
@@ -105,6 +110,7 @@ class WirelessChannel : public Channel, public SimObject {
     NetDevice* device = nullptr;
     Vec2 binned;              // position the grid holds
     bool stationary = false;  // MaxSpeed() == 0: `binned` is the current position
+    double altitude_m = 0;    // platform altitude; 0: on the ground
   };
   size_t IndexOf(const WifiPhy& phy) const;
   double LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx);

@@ -6,7 +6,9 @@
 // The wavelength is lambda = c / f with the exact c. The loss depends only on
 // the two positions and the obstacles: it is cacheable, and StateVersion() is
 // the obstacle set's version, so a channel drops its cached losses when an
-// obstacle is added mid-run.
+// obstacle is added mid-run. A link with an airborne end (LinkEnds::Airborne)
+// has no obstruction loss: obstacles are assumed lower than the flight
+// altitude.
 #pragma once
 
 #include <memory>

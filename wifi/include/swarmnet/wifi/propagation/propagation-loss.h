@@ -10,10 +10,14 @@
 //
 // Loss is evaluated in the 2D world plane: the distance used is the horizontal
 // distance |tx - rx|; antenna heights enter only where a model needs them
-// (two-ray ground's ht * hr). docs/models/propagation.md states every model's
-// equations, assumptions and references.
+// (two-ray ground's ht * hr). The exception is a link with an airborne end
+// (an aerial relay, docs/models/aerial-relays.md): its distance is the
+// three-dimensional one between the platforms' altitudes. Ground links (both
+// altitudes 0) are computed exactly as before. docs/models/propagation.md
+// states every model's equations, assumptions and references.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -40,8 +44,20 @@ struct LinkEnds {
   double rx_height_m = 1.5;
   uint32_t tx_node = 0;  // node ids, keying per-link random draws
   uint32_t rx_node = 0;
+  // Platform altitudes above ground (m): 0 for ground vehicles; > 0 for an
+  // airborne node (aerial relay).
+  double tx_altitude_m = 0;
+  double rx_altitude_m = 0;
 
-  double DistanceM() const { return Distance(tx, rx); }
+  bool Airborne() const { return tx_altitude_m != 0 || rx_altitude_m != 0; }
+  // Horizontal distance for a ground link; for a link with an airborne end,
+  // the 3D distance between the two platforms (antenna heights above the
+  // platform are left out: they are metres against tens of metres of altitude).
+  double DistanceM() const {
+    if (!Airborne()) return Distance(tx, rx);
+    const double dz = tx_altitude_m - rx_altitude_m;
+    return std::sqrt(DistanceSquared(tx, rx) + dz * dz);
+  }
 };
 
 // What the channel knows when bounding its reach: a distance, the carrier,
