@@ -5,6 +5,7 @@
 #include "swarmnet/core/counter-fields.h"
 #include "swarmnet/routing/dsr/dsr-counters.h"
 #include "swarmnet/swarm/knowledge-exchange.h"
+#include "swarmnet/swarm/relay-service.h"
 #include "swarmnet/swarm/swarm-controller.h"
 #include "swarmnet/wifi/mac/dcf-mac.h"
 #include "swarmnet/wifi/phy/wifi-phy.h"
@@ -20,7 +21,8 @@ void AppendNames(const C& c, std::vector<std::string>* out) {
 
 std::vector<NodeStatLayer> NodeStatLayers() {
   std::vector<NodeStatLayer> layers;
-  layers.push_back({"phy", "WifiPhy::Counters", "every node (vehicles, then the server)", {}});
+  layers.push_back(
+      {"phy", "WifiPhy::Counters", "every node (vehicles, then the server, then the AVs)", {}});
   AppendNames(WifiPhy::Counters{}, &layers.back().names);
   layers.push_back({"mac", "DcfMac::Counters", "every node", {}});
   AppendNames(DcfMac::Counters{}, &layers.back().names);
@@ -32,6 +34,11 @@ std::vector<NodeStatLayer> NodeStatLayers() {
                     {}});
   AppendNames(SwarmController::Counters{}, &layers.back().names);
   AppendNames(KnowledgeExchange::Counters{}, &layers.back().names);
+  layers.push_back({"relay",
+                    "RelayService::Counters",
+                    "the server's node, when relays.mode is not none (totals over the swarm)",
+                    {}});
+  AppendNames(RelayService::Counters{}, &layers.back().names);
   return layers;
 }
 

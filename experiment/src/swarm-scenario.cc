@@ -262,6 +262,29 @@ void SwarmScenario::Validate() const {
       if (flows[j].id == flows[i].id) Bad(f + ".id", "flow ids must be unique");
     }
   }
+  if (relays.mode != RelayMode::kNone) {
+    if (relays.count < 1 || relays.count > 64) Bad("relays.count", "must be 1..64");
+    Positive(relays.altitude, "relays.altitude");
+    Positive(relays.max_speed, "relays.max_speed");
+    Positive(relays.r1, "relays.r1");
+    Positive(relays.r2, "relays.r2");
+    if (relays.port == 0) Bad("relays.port", "must be 1..65535");
+    if (exchange == ExchangeMode::kInband && relays.port == control_port) {
+      Bad("relays.port",
+          "must differ from exchange.control_port (" + std::to_string(control_port) + ")");
+    }
+    if (!(relays.loss_threshold > 0 && relays.loss_threshold <= 1)) {
+      Bad("relays.loss_threshold", "must be in (0, 1]");
+    }
+    if (relays.discovery_threshold < 1) Bad("relays.discovery_threshold", "must be >= 1");
+    Positive(relays.retry_timeout, "relays.retry_timeout");
+    AtMostMaxSeconds(relays.retry_timeout, "relays.retry_timeout");
+    if (relays.max_retries > 16) Bad("relays.max_retries", "must be 0..16 (the backoff doubles)");
+    Positive(relays.renew_interval, "relays.renew_interval");
+    AtMostMaxSeconds(relays.renew_interval, "relays.renew_interval");
+    Positive(relays.hold_time, "relays.hold_time");
+    AtMostMaxSeconds(relays.hold_time, "relays.hold_time");
+  }
   for (size_t i = 0; i < faults.size(); ++i) {
     const std::string f = "faults[" + std::to_string(i) + "]";
     const FaultSpec& fs = faults[i];

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "swarmnet/control/relay-planner.h"
 #include "swarmnet/control/world.h"
 #include "swarmnet/core/fault/fault-injector.h"
 #include "swarmnet/core/simulation.h"
@@ -20,6 +21,7 @@
 #include "swarmnet/swarm/controller-helper.h"
 #include "swarmnet/swarm/ideal-exchange.h"
 #include "swarmnet/swarm/inband-exchange.h"
+#include "swarmnet/swarm/relay-service.h"
 #include "swarmnet/swarm/swarm-controller.h"
 #include "swarmnet/wifi/channel/wifi-link-budget.h"
 #include "swarmnet/wifi/helper/wifi-helper.h"
@@ -52,6 +54,9 @@ struct SwarmSimulation::State {
   std::vector<ControlledMobility*> mobility;
   std::vector<WifiNetDevice*> devices;
   SwarmController* ctl = nullptr;
+  RelayService* relays = nullptr;
+  std::vector<ControlledMobility*> relay_mobility;
+  std::vector<Time> relay_airtime, relay_tx_since;
   FlowMonitor* monitor = nullptr;
   FaultInjector* faults = nullptr;
   SwarmProgress progress;
@@ -99,9 +104,10 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
     world.AddThreat([m = threats.back().get()](Time now) { return m->Position(now); });
   }
 
-  // --- nodes: vehicles 0..n-1, then the server ---
+  // --- nodes: vehicles 0..n-1, then the server, then the AVs ---
   const auto n = st.n = static_cast<uint32_t>(sc.vehicles.size());
-  st.all = NodeContainer::Create(sim, n + 1);
+  const uint32_t avs = sc.relays.mode == RelayMode::kNone ? 0 : sc.relays.count;
+  st.all = NodeContainer::Create(sim, n + 1 + avs);
   NodeContainer& all = st.all;
   auto& mobility = st.mobility;
   for (uint32_t i = 0; i < n; ++i) {
@@ -110,6 +116,12 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
                     sim, ControlledMobilityOptions{sc.vehicles[i], sc.step.max_speed, sc.area})));
   }
   all[n].Install<MobilityModel>(std::make_unique<ConstantPositionMobility>(sc.server));
+  for (uint32_t k = 0; k < avs; ++k) {
+    st.relay_mobility.push_back(&InstallMobility(
+        all[n + 1 + k],
+        std::make_unique<ControlledMobility>(
+            sim, ControlledMobilityOptions{sc.server, sc.relays.max_speed, sc.area})));
+  }
 
   // --- radio, network ---
   WifiChannelHelper channel;
@@ -137,6 +149,17 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   dsr.config = sc.dsr;
   dsr.Install(all);
   if (!sc.pcap_dir.empty()) EnablePcap(sim, devices, sc.pcap_dir);
+  // AVs fly: 3D distance, no obstruction loss (docs/models/aerial-relays.md).
+  st.relay_airtime.assign(avs, Time());
+  st.relay_tx_since.assign(avs, Time());
+  for (uint32_t k = 0; k < avs; ++k) {
+    WifiPhy& phy = devices[n + 1 + k]->Phy();
+    air.SetAltitude(phy, sc.relays.altitude);
+    phy.state_change.Connect([&st, &sim, k](WifiPhyState from, WifiPhyState to) {
+      if (to == WifiPhyState::kTx) st.relay_tx_since[k] = sim.Now();
+      if (from == WifiPhyState::kTx) st.relay_airtime[k] += sim.Now() - st.relay_tx_since[k];
+    });
+  }
 
   // --- controller ---
   const WifiMode* control_mode = FindMode(wifi.standard, sc.control_rate_mbps);
@@ -176,11 +199,39 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
                              c.notify);
   }
 
-  // --- traces: trajectories per snapshot, vehicle events ---
+  // --- aerial relays and the command center ---
+  if (avs > 0) {
+    RelayServiceConfig rc;
+    rc.mode = sc.relays.mode;
+    rc.plan = {sc.relays.r1, sc.relays.r2, avs};
+    rc.max_speed = sc.relays.max_speed;
+    rc.port = sc.relays.port;
+    rc.slot = Seconds(sc.snapshot);
+    rc.loss_threshold = sc.relays.loss_threshold;
+    rc.discovery_threshold = sc.relays.discovery_threshold;
+    rc.retry_timeout = Seconds(sc.relays.retry_timeout);
+    rc.max_retries = sc.relays.max_retries;
+    rc.renew_interval = Seconds(sc.relays.renew_interval);
+    rc.hold_time = Seconds(sc.relays.hold_time);
+    RelayService& rs =
+        *(st.relays = &sim.Make<RelayService>(sim, ctl, rc, std::make_unique<ChainCoverPlanner>()));
+    for (uint32_t i = 0; i < n; ++i) rs.AddVehicle(i, all[i], *mobility[i], *devices[i]);
+    rs.SetCenter(all[n], sc.server);
+    for (uint32_t k = 0; k < avs; ++k) {
+      rs.AddRelay(all[n + 1 + k], *st.relay_mobility[k], *devices[n + 1 + k]);
+    }
+  }
+
+  // --- traces: trajectories per snapshot (vehicles, then AVs), vehicle events ---
   ctl.slot_begin.Connect([&st, &result, &ctl, &mobility, n](uint32_t k, Time t) {
     for (uint32_t i = 0; i < n; ++i) {
       const Vec2 p = mobility[i]->Position(t);
       result.trajectories.push_back({i, k, t.Seconds(), p.x, p.y, ctl.Alive(i)});
+    }
+    for (size_t a = 0; a < st.relay_mobility.size(); ++a) {
+      const Vec2 p = st.relay_mobility[a]->Position(t);
+      result.trajectories.push_back(
+          {n + 1 + static_cast<uint32_t>(a), k, t.Seconds(), p.x, p.y, true});
     }
     if (st.progress) st.progress(k, t.Seconds());
   });
@@ -221,6 +272,7 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   }
 
   ctl.Start();
+  if (st.relays != nullptr) st.relays->Start();
 }
 
 SwarmResult SwarmSimulation::Run(const SwarmProgress& progress) {
@@ -250,7 +302,7 @@ SwarmResult SwarmSimulation::Run(const SwarmProgress& progress) {
       result.flow_snapshots.push_back({f.id, static_cast<uint32_t>(k), t0, t1, bytes, series[k]});
     }
   }
-  for (uint32_t i = 0; i <= n; ++i) {
+  for (uint32_t i = 0; i < st.all.Size(); ++i) {
     AddStats(result, i, "phy", st.devices[i]->Phy().GetCounters());
     AddStats(result, i, "mac", st.devices[i]->Mac().GetCounters());
     AddStats(result, i, "dsr", DsrHelper::Get(st.all[i]).GetCounters());
@@ -258,6 +310,19 @@ SwarmResult SwarmSimulation::Run(const SwarmProgress& progress) {
   // The controller's counters (whole swarm) sit on the server node's row.
   AddStats(result, n, "control", ctl.GetCounters());
   AddStats(result, n, "control", ctl.Exchange().GetCounters());
+  if (st.relays != nullptr) {
+    const RelayService& rs = *st.relays;
+    AddStats(result, n, "relay", rs.GetCounters());
+    result.relay_events = rs.Events();
+    for (size_t k = 0; k < rs.RelayCount(); ++k) {
+      const uint32_t node = rs.RelayNode(k);
+      Time airtime = st.relay_airtime[k];
+      if (st.devices[node]->Phy().State() == WifiPhyState::kTx)
+        airtime += end - st.relay_tx_since[k];
+      result.relay_nodes.push_back({node, sc.relays.altitude, rs.FlightDistanceM(k),
+                                    airtime.Seconds(), st.devices[node]->Phy().GetCounters().tx});
+    }
+  }
   for (size_t i = 0; i < sc.obstacles.size(); ++i) {
     const ObstacleSpec& o = sc.obstacles[i];
     std::string wkt;

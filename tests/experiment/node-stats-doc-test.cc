@@ -38,6 +38,8 @@ TEST(NodeStats, ResultsDocumentListsExactlyTheCountersTheCodeWrites) {
 TEST(NodeStats, ARunWritesEveryListedNameForEveryLayer) {
   SwarmScenario s = PaperScenario(2);
   s.duration = 2;
+  s.relays.mode = RelayMode::kAlways;  // the relay layer and an AV node
+  s.relays.count = 1;
   const SwarmResult r = RunSwarmScenario(s);
   for (const NodeStatLayer& l : NodeStatLayers()) {
     for (const std::string& name : l.names) {
@@ -58,11 +60,14 @@ TEST(NodeStats, ARunWritesEveryListedNameForEveryLayer) {
 
 // The table's `layer` and `nodes` columns against a run: each layer's rows
 // sit on the nodes its description names ("every node": the vehicles
-// 0..N-1 and the server N; "the server's node": N alone), and the layers
+// 0..N-1, the server N and the AVs after it; "the server's node": N
+// alone), and the layers
 // come in the table's order.
 TEST(NodeStats, EachLayerIsOnTheNodesTheDocumentNames) {
   SwarmScenario s = PaperScenario(2);
   s.duration = 2;
+  s.relays.mode = RelayMode::kAlways;  // the relay layer and an AV node
+  s.relays.count = 1;
   const SwarmResult r = RunSwarmScenario(s);
   const uint32_t server = static_cast<uint32_t>(s.vehicles.size());
   std::vector<std::string> order;
@@ -80,7 +85,7 @@ TEST(NodeStats, EachLayerIsOnTheNodesTheDocumentNames) {
   for (const NodeStatLayer& l : NodeStatLayers()) {
     std::set<uint32_t> want;
     if (l.nodes.rfind("every node", 0) == 0) {
-      for (uint32_t i = 0; i <= server; ++i) want.insert(i);
+      for (uint32_t i = 0; i <= server + s.relays.count; ++i) want.insert(i);
     } else if (l.nodes.rfind("the server's node", 0) == 0) {
       want.insert(server);
     } else {

@@ -48,6 +48,8 @@ const std::map<std::string, std::vector<std::string>>& ExpectedColumns() {
       {"faults",
        {"run_id", "rule", "kind", "node", "tx", "rx", "start_s", "end_s", "probability", "bits",
         "ber", "above_fcs", "matched", "dropped", "corrupted", "bits_flipped", "downs", "ups"}},
+      {"relay_events", {"run_id", "t_s", "kind", "node", "x", "y"}},
+      {"relay_nodes", {"run_id", "node", "altitude_m", "flight_distance_m", "airtime_s", "frames"}},
   };
   return columns;
 }
@@ -358,19 +360,77 @@ TEST(ResultsDbFaults, AVersion1FileIsMigratedOnOpen) {
     RunRecord r;
     r.scenario = "from version 1";
     old_run = db.WriteRun(r, "sw", "k1");
-    // Make it what version 1 wrote: no faults table, version 1.
+    // Make it what version 1 wrote: no faults table (nor later ones), version 1.
     db.Connection().Exec("DROP TABLE faults");
+    db.Connection().Exec("DROP TABLE relay_events");
+    db.Connection().Exec("DROP TABLE relay_nodes");
     db.Connection().Exec("UPDATE meta SET value = '1' WHERE key = 'schema_version'");
     db.Connection().Exec("PRAGMA user_version = 1");
   }
   ResultsDb db(path.str(), kVersion);
-  EXPECT_EQ(db.SchemaVersion(), 2);
+  EXPECT_EQ(db.SchemaVersion(), kSchemaVersion);
   SqliteStatement meta(db.Connection(), "SELECT value FROM meta WHERE key = 'schema_version'");
   ASSERT_TRUE(meta.Step());
-  EXPECT_EQ(meta.Text(0), "2");
+  EXPECT_EQ(meta.Text(0), std::to_string(kSchemaVersion));
   EXPECT_EQ(db.ReadRun(old_run).scenario, "from version 1");
   EXPECT_EQ(db.CompletedKeys("sw"), std::set<std::string>{"k1"});
   const RunRecord r = WithFaults();
+  EXPECT_TRUE(SameRecord(db.ReadRun(db.WriteRun(r, "", "")), r));
+}
+
+RunRecord WithRelays() {
+  RunRecord r;
+  r.scenario = "relays";
+  r.relay_events = {{3.0, "request", 1, 10.5, 2.25},
+                    {3.5, "ack", 1, 10.75, 2.5},
+                    {4.0, "dispatch", 5, 12, 9},
+                    {20.0, "recall", 5, 2, 2},
+                    {21.0, "lost", 2, 1, 1}};
+  r.relay_nodes = {{5, 20, 31.5, 0.125, 400}, {6, 20, 0, 0, 0}};
+  return r;
+}
+
+TEST(ResultsDbRelays, RelayRowsRoundTripThroughTheDatabaseAndJson) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), kVersion);
+  const RunRecord r = WithRelays();
+  const int64_t id = db.WriteRun(r, "", "");
+  EXPECT_TRUE(SameRecord(db.ReadRun(id), r));
+  EXPECT_TRUE(SameRecord(RunRecordFromJson(ToJson(r)), r));
+  SqliteStatement q(db.Connection(),
+                    "SELECT count(*) FROM relay_events WHERE kind = 'request' AND node = 1");
+  ASSERT_TRUE(q.Step());
+  EXPECT_EQ(q.Int64(0), 1);
+  RunRecord plain;
+  plain.scenario = "plain";
+  EXPECT_EQ(ToJson(plain).find("relay"), std::string::npos);
+}
+
+TEST(ResultsDbRelays, AnUnknownEventKindIsRefused) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), kVersion);
+  RunRecord r = WithRelays();
+  r.relay_events[0].kind = "teleport";
+  EXPECT_ANY_THROW(db.WriteRun(r, "", ""));
+}
+
+TEST(ResultsDbRelays, AVersion2FileIsMigratedOnOpen) {
+  TempPath path(".db");
+  int64_t old_run = 0;
+  {
+    ResultsDb db(path.str(), kVersion);
+    RunRecord r;
+    r.scenario = "from version 2";
+    old_run = db.WriteRun(r, "sw", "k2");
+    db.Connection().Exec("DROP TABLE relay_events");
+    db.Connection().Exec("DROP TABLE relay_nodes");
+    db.Connection().Exec("UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+    db.Connection().Exec("PRAGMA user_version = 2");
+  }
+  ResultsDb db(path.str(), kVersion);
+  EXPECT_EQ(db.SchemaVersion(), 3);
+  EXPECT_EQ(db.ReadRun(old_run).scenario, "from version 2");
+  const RunRecord r = WithRelays();
   EXPECT_TRUE(SameRecord(db.ReadRun(db.WriteRun(r, "", "")), r));
 }
 

@@ -93,6 +93,27 @@ TEST(ScenarioFile, EveryFieldRoundTripsThroughToml) {
   EXPECT_EQ(back.capture_margin_db, 6.5);
 }
 
+TEST(ScenarioFile, RelaysRoundTripAndStayOutOfTheTomlWhenDefault) {
+  SwarmScenario s = PaperScenario(3);
+  // Defaults: no [relays] section, so the TOML (and ContentDigest) of a
+  // scenario without relays is what it was before relays existed.
+  EXPECT_EQ(ToToml(s).find("[relays]"), std::string::npos);
+  s.relays.mode = RelayMode::kEvent;
+  s.relays.count = 3;
+  s.relays.altitude = 35.5;
+  s.relays.hold_time = 2.5;
+  s.relays.max_retries = 0;
+  const std::string toml = ToToml(s);
+  EXPECT_NE(toml.find("[relays]\nmode = \"event\""), std::string::npos) << toml;
+  const SwarmScenario back = ParseScenario(toml, "dump.toml");
+  EXPECT_EQ(back.relays, s.relays);
+  EXPECT_EQ(EffectiveParams(back), EffectiveParams(s));
+  SwarmScenario set = PaperScenario(3);
+  ApplySet(set, "relays.mode=always");
+  EXPECT_EQ(set.relays.mode, RelayMode::kAlways);
+  EXPECT_THROW(ApplySet(set, "relays.mode=sometimes"), ScenarioError);
+}
+
 TEST(ScenarioFile, EffectiveParamsListsEveryDocumentedKey) {
   SwarmScenario s = PaperScenario(5);
   s.faults.push_back({});  // the built-ins have no [[faults]]; one lists its keys

@@ -236,6 +236,30 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Run();
   }
 
+  SqliteStatement relay_event(
+      db_,
+      "INSERT INTO relay_events (run_id, t_s, kind, node, x, y) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+  for (const auto& e : r.relay_events)
+    relay_event.Bind(1, id)
+        .Bind(2, e.t_s)
+        .Bind(3, std::string_view(e.kind))
+        .Bind(4, int64_t{e.node})
+        .Bind(5, e.x)
+        .Bind(6, e.y)
+        .Run();
+  SqliteStatement relay_node(
+      db_,
+      "INSERT INTO relay_nodes (run_id, node, altitude_m, flight_distance_m, "
+      "airtime_s, frames) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+  for (const auto& a : r.relay_nodes)
+    relay_node.Bind(1, id)
+        .Bind(2, int64_t{a.node})
+        .Bind(3, a.altitude_m)
+        .Bind(4, a.flight_distance_m)
+        .Bind(5, a.airtime_s)
+        .Bind(6, ToInt64(a.frames, "relay_nodes.frames", path))
+        .Run();
+
   tx.Commit();
   return id;
 }
@@ -368,6 +392,23 @@ RunRecord ResultsDb::ReadRun(int64_t run_id) {
                         fault.Int64(10) != 0, ToUint64(fault.Int64(11)), ToUint64(fault.Int64(12)),
                         ToUint64(fault.Int64(13)), ToUint64(fault.Int64(14)),
                         ToUint64(fault.Int64(15)), ToUint64(fault.Int64(16))});
+
+  SqliteStatement relay_event(db_,
+                              "SELECT t_s, kind, node, x, y FROM relay_events WHERE run_id = ?1 "
+                              "ORDER BY rowid");
+  relay_event.Bind(1, run_id);
+  while (relay_event.Step())
+    r.relay_events.push_back({relay_event.Real(0), relay_event.Text(1),
+                              static_cast<int>(relay_event.Int64(2)), relay_event.Real(3),
+                              relay_event.Real(4)});
+  SqliteStatement relay_node(db_,
+                             "SELECT node, altitude_m, flight_distance_m, airtime_s, frames FROM "
+                             "relay_nodes WHERE run_id = ?1 ORDER BY node");
+  relay_node.Bind(1, run_id);
+  while (relay_node.Step())
+    r.relay_nodes.push_back({static_cast<int>(relay_node.Int64(0)), relay_node.Real(1),
+                             relay_node.Real(2), relay_node.Real(3),
+                             ToUint64(relay_node.Int64(4))});
   return r;
 }
 

@@ -37,6 +37,30 @@ CREATE TABLE faults (
 );
 )sql";
 
+// Version 3 (issue #15, aerial relays): what the command center and the
+// vehicles did, and each AV node. (Other v3 tables, connectivity and
+// knowledge snapshots, come from other branches; the lead folds them in.)
+constexpr const char* kRelaysSql = R"sql(
+CREATE TABLE relay_events (
+  run_id INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  t_s    REAL NOT NULL,
+  kind   TEXT NOT NULL CHECK (kind IN ('dispatch', 'recall', 'request', 'ack', 'lost')),
+  node   INTEGER NOT NULL,
+  x      REAL,
+  y      REAL
+);
+CREATE INDEX relay_events_run_id ON relay_events (run_id);
+CREATE TABLE relay_nodes (
+  run_id            INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  node              INTEGER NOT NULL,
+  altitude_m        REAL NOT NULL,
+  flight_distance_m REAL NOT NULL,
+  airtime_s         REAL NOT NULL,
+  frames            INTEGER NOT NULL,
+  UNIQUE (run_id, node)
+);
+)sql";
+
 constexpr const char* kVersion1Sql = R"sql(
 CREATE TABLE meta (
   key   TEXT PRIMARY KEY,
@@ -133,12 +157,13 @@ CREATE INDEX world_run_id ON world (run_id);
 }  // namespace
 
 const char* SchemaSql() {
-  static const std::string sql = std::string(kVersion1Sql) + kFaultsSql;
+  static const std::string sql = std::string(kVersion1Sql) + kFaultsSql + kRelaysSql;
   return sql.c_str();
 }
 
 const char* MigrationSql(int from) {
   if (from == 1) return kFaultsSql;
+  if (from == 2) return kRelaysSql;
   return nullptr;
 }
 

@@ -8,7 +8,7 @@ namespace swarmnet::results {
 // a larger number was written by a newer swarmnet and is refused.
 // Version 2 added the `faults` table; a version-1 file is migrated on open
 // (MigrationSql(1): the table is created, nothing else changes).
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 // The DDL that creates version kSchemaVersion in an empty database.
 const char* SchemaSql();

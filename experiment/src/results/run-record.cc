@@ -127,6 +127,22 @@ std::string ToJson(const RunRecord& r) {
   for (const auto& s : r.node_stats)
     stats.push_back(
         {{"node", s.node}, {"layer", s.layer}, {"name", s.name}, {"value", Real(s.value)}});
+  if (!r.relay_events.empty() || !r.relay_nodes.empty()) {  // absent without relays
+    json& re = j["relay_events"] = json::array();
+    for (const auto& e : r.relay_events)
+      re.push_back({{"t_s", Real(e.t_s)},
+                    {"kind", e.kind},
+                    {"node", e.node},
+                    {"x", Real(e.x)},
+                    {"y", Real(e.y)}});
+    json& rn = j["relay_nodes"] = json::array();
+    for (const auto& a : r.relay_nodes)
+      rn.push_back({{"node", a.node},
+                    {"altitude_m", Real(a.altitude_m)},
+                    {"flight_distance_m", Real(a.flight_distance_m)},
+                    {"airtime_s", Real(a.airtime_s)},
+                    {"frames", a.frames}});
+  }
   if (!r.faults.empty()) {  // absent when none, so records without faults read as before
     json& faults = j["faults"] = json::array();
     for (const auto& f : r.faults)
@@ -212,6 +228,15 @@ RunRecord RunRecordFromJson(std::string_view text) {
                             f.at("bits_flipped").get<uint64_t>(), f.at("downs").get<uint64_t>(),
                             f.at("ups").get<uint64_t>()});
     }
+    if (j.contains("relay_events")) {
+      for (const json& e : j.at("relay_events"))
+        r.relay_events.push_back({GetReal(e, "t_s"), e.at("kind").get<std::string>(),
+                                  e.at("node").get<int>(), GetReal(e, "x"), GetReal(e, "y")});
+      for (const json& a : j.at("relay_nodes"))
+        r.relay_nodes.push_back({a.at("node").get<int>(), GetReal(a, "altitude_m"),
+                                 GetReal(a, "flight_distance_m"), GetReal(a, "airtime_s"),
+                                 a.at("frames").get<uint64_t>()});
+    }
     return r;
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("malformed run record JSON: ") + e.what());
@@ -251,6 +276,15 @@ bool SameRecord(const RunRecord& a, const RunRecord& b) {
            x.corrupted == y.corrupted && x.bits_flipped == y.bits_flipped && x.downs == y.downs &&
            x.ups == y.ups;
   };
+  auto same_relay_event = [](const RunRecord::RelayEvent& x, const RunRecord::RelayEvent& y) {
+    return SameReal(x.t_s, y.t_s) && x.kind == y.kind && x.node == y.node && SameReal(x.x, y.x) &&
+           SameReal(x.y, y.y);
+  };
+  auto same_relay_node = [](const RunRecord::RelayNode& x, const RunRecord::RelayNode& y) {
+    return x.node == y.node && SameReal(x.altitude_m, y.altitude_m) &&
+           SameReal(x.flight_distance_m, y.flight_distance_m) &&
+           SameReal(x.airtime_s, y.airtime_s) && x.frames == y.frames;
+  };
   return a.scenario == b.scenario && a.algorithm == b.algorithm && a.status == b.status &&
          a.error == b.error && a.seed == b.seed && a.run == b.run &&
          SameReal(a.sim_time_s, b.sim_time_s) && SameReal(a.wall_time_s, b.wall_time_s) &&
@@ -266,7 +300,12 @@ bool SameRecord(const RunRecord& a, const RunRecord& b) {
          std::equal(a.node_stats.begin(), a.node_stats.end(), b.node_stats.begin(),
                     b.node_stats.end(), same_stat) &&
          std::equal(a.world.begin(), a.world.end(), b.world.begin(), b.world.end(), same_item) &&
-         std::equal(a.faults.begin(), a.faults.end(), b.faults.begin(), b.faults.end(), same_fault);
+         std::equal(a.faults.begin(), a.faults.end(), b.faults.begin(), b.faults.end(),
+                    same_fault) &&
+         std::equal(a.relay_events.begin(), a.relay_events.end(), b.relay_events.begin(),
+                    b.relay_events.end(), same_relay_event) &&
+         std::equal(a.relay_nodes.begin(), a.relay_nodes.end(), b.relay_nodes.begin(),
+                    b.relay_nodes.end(), same_relay_node);
 }
 
 }  // namespace swarmnet::results

@@ -34,7 +34,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using Ref =
     std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*, std::string*,
                  Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*, ExchangeMode*,
-                 WifiStandard*, FaultKind*, InterferenceModel*, CaptureModel*>;
+                 WifiStandard*, FaultKind*, InterferenceModel*, CaptureModel*, RelayMode*>;
 
 // Allowed interval of a number (closed unless *_open).
 struct Range {
@@ -203,6 +203,34 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
        "H of RFC 4728 8.2.4 [s]"},
       {"dsr.gratuitous_errors", SN_REF(S, s.dsr.gratuitous_errors), kAny,
        "piggyback the last Route Error on the next Route Request"},
+      {"relays.mode", SN_REF(S, s.relays.mode), kAny,
+       "aerial relays: none, always (placed from the start) or event (on distress requests)"},
+      {"relays.count", SN_REF(S, s.relays.count), {1, 64}, "AVs at the command center"},
+      {"relays.altitude", SN_REF(S, s.relays.altitude), kPositive,
+       "flight altitude [m]; links with an AV end are 3D and line of sight"},
+      {"relays.max_speed", SN_REF(S, s.relays.max_speed), kPositive, "AV top speed [m/s]"},
+      {"relays.r1", SN_REF(S, s.relays.r1), kPositive,
+       "an AV covers ground vehicles within this horizontal distance [m]"},
+      {"relays.r2", SN_REF(S, s.relays.r2), kPositive, "longest AV-AV / AV-center hop [m]"},
+      {"relays.port", SN_REF(S, s.relays.port), {1, 65535}, "UDP port of requests and acks"},
+      {"relays.loss_threshold",
+       SN_REF(S, s.relays.loss_threshold),
+       {0, 1, true, false},
+       "event: request when this share of a vehicle's unicast frames failed in a slot"},
+      {"relays.discovery_threshold",
+       SN_REF(S, s.relays.discovery_threshold),
+       {1, 1e6},
+       "event: request when DSR originated this many Route Requests in a slot"},
+      {"relays.retry_timeout", SN_REF(S, s.relays.retry_timeout), kSecondsPositive,
+       "event: first retransmission of an unacked request [s]; doubles each time"},
+      {"relays.max_retries",
+       SN_REF(S, s.relays.max_retries),
+       {0, 16},
+       "event: retransmissions before a request counts as lost"},
+      {"relays.renew_interval", SN_REF(S, s.relays.renew_interval), kSecondsPositive,
+       "event: renew an acked request this often while the criterion holds [s]"},
+      {"relays.hold_time", SN_REF(S, s.relays.hold_time), kSecondsPositive,
+       "event: AVs stay while a request is younger than this [s]"},
       {"run.snapshot", SN_REF(S, s.snapshot), kSecondsPositive,
        "snapshot = control slot length [s] (also sets the controller's slot)"},
       {"run.duration", SN_REF(S, s.duration), kSecondsPositive, "time limit [s]"},
@@ -1000,6 +1028,10 @@ std::string ToToml(const SwarmScenario& scenario) {
   std::map<std::string, std::string> bodies;
   for (const auto& f : ScenarioFields()) {
     const std::string key = f.key;
+    // [relays] is written only when it differs from the defaults (like
+    // [[faults]], absent when empty): a scenario without relays prints, and
+    // digests (ContentDigest, the runs' keys), exactly as before relays existed.
+    if (key.rfind("relays.", 0) == 0 && s.relays == RelaySpec{}) continue;
     const size_t dot = key.rfind('.');
     const std::string section = dot == std::string::npos ? "" : key.substr(0, dot);
     const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);

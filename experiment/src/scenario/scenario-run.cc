@@ -57,6 +57,12 @@ results::RunRecord ToRunRecord(const SwarmScenario& s, const SwarmResult& r,
                           f.above_fcs, c.matched, c.dropped, c.corrupted, c.bits_flipped, c.downs,
                           c.ups});
   }
+  for (const auto& e : r.relay_events)
+    rec.relay_events.push_back({e.t_s, e.kind, i(e.node), e.x, e.y});
+  for (const auto& a : r.relay_nodes) {
+    rec.relay_nodes.push_back(
+        {i(a.node), a.altitude_m, a.flight_distance_m, a.airtime_s, a.frames});
+  }
   return rec;
 }
 

@@ -16,7 +16,7 @@ struct NodeStatLayer {
   std::vector<std::string> names;  // node_stats.name, in table order
 };
 
-// mac, dsr, control -- in the order SwarmSimulation writes them.
+// phy, mac, dsr, control, relay -- in the order SwarmSimulation writes them.
 std::vector<NodeStatLayer> NodeStatLayers();
 
 // The list as the Markdown table docs/RESULTS.md carries.

@@ -20,6 +20,7 @@
 #include "swarmnet/core/geometry/vec2.h"
 #include "swarmnet/routing/dsr/dsr-config.h"
 #include "swarmnet/swarm/knowledge-exchange.h"
+#include "swarmnet/swarm/relay-service.h"
 #include "swarmnet/wifi/phy/wifi-mode.h"
 #include "swarmnet/wifi/phy/wifi-phy.h"
 
@@ -83,6 +84,26 @@ struct FaultSpec {
   FaultRule ToRule() const;
 };
 
+// Aerial relays and event-triggered requests (docs/models/aerial-relays.md).
+// AV nodes are numbered after the server: n+1 .. n+count.
+struct RelaySpec {
+  RelayMode mode = RelayMode::kNone;  // none | always | event
+  uint32_t count = 2;                 // AVs available at the center
+  double altitude = 20;               // m, flight altitude
+  double max_speed = 5;               // m/s
+  double r1 = 25;                     // m, AV-ground coverage radius (horizontal)
+  double r2 = 40;                     // m, longest AV-AV / AV-center hop
+  uint16_t port = 5100;               // UDP port of requests and acks
+  double loss_threshold = 0.3;        // failed share of unicast frames in a slot
+  uint32_t discovery_threshold = 3;   // Route Requests originated in a slot
+  double retry_timeout = 0.5;         // s, first retransmission of a request; doubles
+  uint32_t max_retries = 4;
+  double renew_interval = 5;  // s, renewal while the criterion holds after an ack
+  double hold_time = 10;      // s, AVs stay while a request is younger than this
+
+  friend bool operator==(const RelaySpec&, const RelaySpec&) = default;
+};
+
 struct SwarmScenario {
   std::string name = "custom";
   // --- world ---
@@ -139,6 +160,8 @@ struct SwarmScenario {
   uint64_t run = 1;
   // --- fault injection ---
   std::vector<FaultSpec> faults{};
+  // --- aerial relays ---
+  RelaySpec relays{};
   // Output only, not a parameter: write DIR/swarmnet-<node>-0.pcap if set.
   std::string pcap_dir{};
 

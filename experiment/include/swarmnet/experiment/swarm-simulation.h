@@ -60,6 +60,16 @@ struct SwarmResult {
     FaultCounts counts;
   };
   std::vector<Fault> faults;
+  // Aerial relays (empty unless relays.mode != none): what the center and
+  // the vehicles did, and each AV node (ids after the server).
+  std::vector<RelayEvent> relay_events;
+  struct RelayNode {
+    uint32_t node;
+    double altitude_m, flight_distance_m;
+    double airtime_s;  // time its PHY spent transmitting
+    uint64_t frames;   // PPDUs it transmitted
+  };
+  std::vector<RelayNode> relay_nodes;
   uint32_t vehicles_alive = 0, vehicles_arrived = 0;
   double sim_time_s = 0;
   uint64_t events = 0;

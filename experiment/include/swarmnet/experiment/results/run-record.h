@@ -97,6 +97,20 @@ struct RunRecord {
   std::vector<NodeStat> node_stats;
   std::vector<WorldItem> world;
   std::vector<Fault> faults;
+  // Aerial relays (tables relay_events, relay_nodes; empty without relays).
+  struct RelayEvent {
+    double t_s = 0;
+    std::string kind;  // dispatch | recall | request | ack | lost
+    int node = 0;
+    double x = 0, y = 0;
+  };
+  struct RelayNode {
+    int node = 0;
+    double altitude_m = 0, flight_distance_m = 0, airtime_s = 0;
+    uint64_t frames = 0;
+  };
+  std::vector<RelayEvent> relay_events;
+  std::vector<RelayNode> relay_nodes;
 };
 
 // A record for a run that produced nothing but an error: identity from the
