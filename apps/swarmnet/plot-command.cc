@@ -178,7 +178,12 @@ void PlotRun(const RunRecord& r, int64_t run_id, const fs::path& dir) {
   traj.close();
   ends.close();
   dead.close();
-  const int vehicles = paths.empty() ? 0 : paths.rbegin()->first + 1;
+  // The blocks of trajectories.dat in node order; AV nodes (relay_nodes)
+  // are titled as such. Node ids need not be contiguous (the server has none).
+  std::vector<int> nodes;
+  for (const auto& [node, pts] : paths) nodes.push_back(node);
+  std::set<int> avs;
+  for (const auto& a : r.relay_nodes) avs.insert(a.node);
 
   // --- trajectories figure ---
   std::string body = "set title " + GnuplotQuoted(RunTitle(r, run_id) + ": trajectories") +
@@ -193,9 +198,11 @@ void PlotRun(const RunRecord& r, int64_t run_id, const fs::path& dir) {
     plot += " 'target-old.dat' with lines dt 3 lw 2 lc rgb '#2ca02c' title 'old target', \\\n";
   }
   plot += " 'target.dat' with lines lw 2.5 lc rgb '#2ca02c' title 'target'";
-  for (int v = 0; v < vehicles; ++v) {
-    plot += ", \\\n 'trajectories.dat' index " + std::to_string(v) + " with lines lw 2 lc " +
-            std::to_string(v + 1) + " title 'vehicle " + std::to_string(v) + "'";
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    const int v = nodes[i];
+    plot += ", \\\n 'trajectories.dat' index " + std::to_string(i) + " with lines lw 2 lc " +
+            std::to_string(v + 1) + (avs.count(v) ? " dt 4" : "") + " title '" +
+            (avs.count(v) ? "AV " : "vehicle ") + std::to_string(v) + "'";
   }
   plot +=
       ", \\\n 'starts.dat' with points pt 7 ps 1.3 lc rgb 'black' title 'start'"

@@ -87,6 +87,39 @@ TEST(RelayScenario, EventSendsRequestsThenDispatchesAndRecalls) {
   EXPECT_EQ(Stat(r, n, "relay", "relay_dispatches"), static_cast<double>(Count(r, "dispatch")));
 }
 
+// The request travels over the failing network: with every link of the
+// center blacked out no request arrives, each is retransmitted
+// max_retries times and then counted lost, and no AV flies.
+TEST(RelayScenario, UnansweredRequestsAreRetriedThenCountedLost) {
+  SwarmScenario sc = Fig3(RelayMode::kEvent);
+  FaultSpec blackout;
+  blackout.kind = FaultKind::kBlackout;
+  blackout.node = 4;  // the center
+  sc.faults.push_back(blackout);
+  // One retransmission after 0.25 s, lost 0.5 s later: decided within the
+  // slot, before the criterion is evaluated again.
+  sc.relays.max_retries = 1;
+  sc.relays.retry_timeout = 0.25;
+  const SwarmResult r = RunSwarmScenario(sc);
+  const uint32_t n = 4;
+  const double sent = Stat(r, n, "relay", "relay_requests_sent");
+  const double lost = Stat(r, n, "relay", "relay_requests_lost");
+  const double retx = Stat(r, n, "relay", "relay_request_retransmissions");
+  EXPECT_GT(lost, 0);
+  // Every request is lost, but one per vehicle may still be pending at the
+  // end (or dropped with its destroyed vehicle).
+  EXPECT_LE(lost, sent);
+  EXPECT_LE(sent - lost, n);
+  EXPECT_EQ(static_cast<double>(Count(r, "lost")), lost);
+  EXPECT_GE(retx, lost);  // each lost one was retransmitted once
+  EXPECT_LE(retx, sent);
+  EXPECT_EQ(Stat(r, n, "relay", "relay_requests_cleared"), 0);
+  EXPECT_EQ(Stat(r, n, "relay", "relay_requests_received"), 0);
+  EXPECT_EQ(Stat(r, n, "relay", "relay_acks_received"), 0);
+  EXPECT_EQ(Count(r, "dispatch"), 0u);
+  for (const auto& a : r.relay_nodes) EXPECT_EQ(a.flight_distance_m, 0);
+}
+
 TEST(RelayScenario, ValidateNamesTheKey) {
   SwarmScenario s = Fig3(RelayMode::kEvent);
   s.relays.altitude = 0;
