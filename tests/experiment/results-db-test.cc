@@ -59,6 +59,8 @@ const std::map<std::string, std::vector<std::string>>& ExpectedColumns() {
       {"route_snapshots", {"run_id", "flow_id", "snapshot", "hops", "path"}},
       {"knowledge_snapshots", {"run_id", "node", "snapshot", "known", "max_age_s", "mean_age_s"}},
       {"threat_snapshots", {"run_id", "threat", "snapshot", "t_s", "x", "y"}},
+      {"relay_events", {"run_id", "t_s", "kind", "node", "x", "y"}},
+      {"relay_nodes", {"run_id", "node", "altitude_m", "flight_distance_m", "airtime_s", "frames"}},
   };
   return columns;
 }
@@ -371,8 +373,9 @@ TEST(ResultsDbFaults, AVersion1FileIsMigratedOnOpen) {
     old_run = db.WriteRun(r, "sw", "k1");
     // Make it what version 1 wrote: no faults table (nor version 3's), version 1.
     db.Connection().Exec("DROP TABLE faults");
-    for (const char* t : {"link_snapshots", "connectivity", "articulation_points", "route_snapshots",
-                          "knowledge_snapshots", "threat_snapshots"}) {
+    for (const char* t :
+         {"link_snapshots", "connectivity", "articulation_points", "route_snapshots",
+          "knowledge_snapshots", "threat_snapshots", "relay_events", "relay_nodes"}) {
       db.Connection().Exec(std::string("DROP TABLE ") + t);
     }
     db.Connection().Exec("UPDATE meta SET value = '1' WHERE key = 'schema_version'");
@@ -387,6 +390,42 @@ TEST(ResultsDbFaults, AVersion1FileIsMigratedOnOpen) {
   EXPECT_EQ(db.CompletedKeys("sw"), std::set<std::string>{"k1"});
   const RunRecord r = WithFaults();
   EXPECT_TRUE(SameRecord(db.ReadRun(db.WriteRun(r, "", "")), r));
+}
+
+RunRecord WithRelays() {
+  RunRecord r;
+  r.scenario = "relays";
+  r.relay_events = {{3.0, "request", 1, 10.5, 2.25},
+                    {3.5, "ack", 1, 10.75, 2.5},
+                    {4.0, "dispatch", 5, 12, 9},
+                    {20.0, "recall", 5, 2, 2},
+                    {21.0, "lost", 2, 1, 1}};
+  r.relay_nodes = {{5, 20, 31.5, 0.125, 400}, {6, 20, 0, 0, 0}};
+  return r;
+}
+
+TEST(ResultsDbRelays, RelayRowsRoundTripThroughTheDatabaseAndJson) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), kVersion);
+  const RunRecord r = WithRelays();
+  const int64_t id = db.WriteRun(r, "", "");
+  EXPECT_TRUE(SameRecord(db.ReadRun(id), r));
+  EXPECT_TRUE(SameRecord(RunRecordFromJson(ToJson(r)), r));
+  SqliteStatement q(db.Connection(),
+                    "SELECT count(*) FROM relay_events WHERE kind = 'request' AND node = 1");
+  ASSERT_TRUE(q.Step());
+  EXPECT_EQ(q.Int64(0), 1);
+  RunRecord plain;
+  plain.scenario = "plain";
+  EXPECT_EQ(ToJson(plain).find("relay"), std::string::npos);
+}
+
+TEST(ResultsDbRelays, AnUnknownEventKindIsRefused) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), kVersion);
+  RunRecord r = WithRelays();
+  r.relay_events[0].kind = "teleport";
+  EXPECT_ANY_THROW(db.WriteRun(r, "", ""));
 }
 
 RunRecord WithConnectivity() {
@@ -437,8 +476,9 @@ TEST(ResultsDbConnectivity, AVersion2FileIsMigratedOnOpen) {
     ResultsDb db(path.str(), kVersion);
     old_run = db.WriteRun(WithFaults(), "sw", "k2");
     // Make it what version 2 wrote: no version-3 tables, version 2.
-    for (const char* t : {"link_snapshots", "connectivity", "articulation_points", "route_snapshots",
-                          "knowledge_snapshots", "threat_snapshots"}) {
+    for (const char* t :
+         {"link_snapshots", "connectivity", "articulation_points", "route_snapshots",
+          "knowledge_snapshots", "threat_snapshots", "relay_events", "relay_nodes"}) {
       db.Connection().Exec(std::string("DROP TABLE ") + t);
     }
     db.Connection().Exec("UPDATE meta SET value = '2' WHERE key = 'schema_version'");

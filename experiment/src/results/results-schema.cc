@@ -110,6 +110,29 @@ CREATE TABLE threat_snapshots (
 CREATE INDEX threat_snapshots_run_id ON threat_snapshots (run_id);
 )sql";
 
+// Version 3 (issue #15, aerial relays): what the command center and the
+// vehicles did, and each AV node.
+constexpr const char* kRelaysSql = R"sql(
+CREATE TABLE relay_events (
+  run_id INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  t_s    REAL NOT NULL,
+  kind   TEXT NOT NULL CHECK (kind IN ('dispatch', 'recall', 'request', 'ack', 'lost')),
+  node   INTEGER NOT NULL,
+  x      REAL,
+  y      REAL
+);
+CREATE INDEX relay_events_run_id ON relay_events (run_id);
+CREATE TABLE relay_nodes (
+  run_id            INTEGER NOT NULL REFERENCES runs (run_id) ON DELETE CASCADE,
+  node              INTEGER NOT NULL,
+  altitude_m        REAL NOT NULL,
+  flight_distance_m REAL NOT NULL,
+  airtime_s         REAL NOT NULL,
+  frames            INTEGER NOT NULL,
+  UNIQUE (run_id, node)
+);
+)sql";
+
 constexpr const char* kVersion1Sql = R"sql(
 CREATE TABLE meta (
   key   TEXT PRIMARY KEY,
@@ -207,14 +230,14 @@ CREATE INDEX world_run_id ON world (run_id);
 
 const char* SchemaSql() {
   static const std::string sql =
-      std::string(kVersion1Sql) + kFaultsSql + kConnectivitySql + kViewerSql;
+      std::string(kVersion1Sql) + kFaultsSql + kConnectivitySql + kViewerSql + kRelaysSql;
   return sql.c_str();
 }
 
 const char* MigrationSql(int from) {
   if (from == 1) return kFaultsSql;
   if (from == 2) {
-    static const std::string v3 = std::string(kConnectivitySql) + kViewerSql;
+    static const std::string v3 = std::string(kConnectivitySql) + kViewerSql + kRelaysSql;
     return v3.c_str();
   }
   return nullptr;

@@ -9,8 +9,9 @@ namespace swarmnet::results {
 // Version 2 added the `faults` table; a version-1 file is migrated on open
 // (MigrationSql(1): the table is created, nothing else changes). Version 3
 // added the connectivity tables (`link_snapshots`, `connectivity`,
-// `articulation_points`, `route_snapshots`) and the viewer's
-// `knowledge_snapshots` and `threat_snapshots` (MigrationSql(2)).
+// `articulation_points`, `route_snapshots`), the viewer's
+// `knowledge_snapshots` and `threat_snapshots`, and the aerial relays'
+// `relay_events` and `relay_nodes` (MigrationSql(2)).
 inline constexpr int kSchemaVersion = 3;
 
 // The DDL that creates version kSchemaVersion in an empty database.

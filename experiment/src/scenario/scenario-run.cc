@@ -68,6 +68,12 @@ results::RunRecord ToRunRecord(const SwarmScenario& s, const SwarmResult& r,
   rec.link_snapshots = r.link_snapshots;
   rec.articulation_points = r.articulation_points;
   rec.route_snapshots = r.route_snapshots;
+  for (const auto& e : r.relay_events)
+    rec.relay_events.push_back({e.t_s, e.kind, i(e.node), e.x, e.y});
+  for (const auto& a : r.relay_nodes) {
+    rec.relay_nodes.push_back(
+        {i(a.node), a.altitude_m, a.flight_distance_m, a.airtime_s, a.frames});
+  }
   return rec;
 }
 
