@@ -228,10 +228,19 @@ TEST(ResultsMerge, OlderSchemaIsMigratedWithoutWritingTheInput) {
     RunRecord r = Record("fig2", 1);
     r.faults.clear();
     db.WriteRun(r, "s", "k1");
-    // What a version-1 file is: the same minus the faults table.
+    // What a version-1 file is: the same minus the faults table and the
+    // version-3 tables (each table MigrationSql(1) and (2) create).
     ASSERT_EQ(std::string(MigrationSql(1)).find("CREATE TABLE faults"), 1u);
+    for (int from : {1, 2}) {
+      const std::string ddl = MigrationSql(from);
+      for (size_t at = ddl.find("CREATE TABLE "); at != std::string::npos;
+           at = ddl.find("CREATE TABLE ", at + 1)) {
+        const size_t name = at + std::string("CREATE TABLE ").size();
+        db.Connection().Exec("DROP TABLE " + ddl.substr(name, ddl.find(' ', name) - name));
+      }
+    }
     db.Connection().Exec(
-        "DROP TABLE faults; UPDATE meta SET value = '1' WHERE key = 'schema_version'; "
+        "UPDATE meta SET value = '1' WHERE key = 'schema_version'; "
         "PRAGMA user_version = 1; PRAGMA journal_mode = DELETE");
   }
   const std::string bytes = FileBytes(old.str());
