@@ -60,6 +60,11 @@ try {
   await page.locator("#slider").fill(String(target));
   let c = await page.evaluate(() => window.swarmnetViewer.cursor);
   check(c === target, `slider seeks to snapshot ${target} (cursor ${c})`);
+  // The clock is redrawn on the next animation frame: wait for it (bounded).
+  await page
+    .waitForFunction((t) => document.querySelector("#clock").textContent.includes(`snapshot ${t} `),
+                     target, {timeout: 5000})
+    .catch(() => {});
   const clock = await page.textContent("#clock");
   check(clock.includes(`snapshot ${target} `), `the clock shows snapshot ${target}: "${clock}"`);
 
