@@ -320,7 +320,7 @@ if(TARGET swarmnet)
   # The replay viewer in headless Chromium (tests/browser/; docs/VIEWER.md):
   # skipped (77, with the reason) where chromium, node or playwright-core are
   # missing; scripts/test sets SWARMNET_BROWSER_TEST_REQUIRED=1 so it must run.
-  foreach(mode fig2 swarm1000)
+  foreach(mode fig2 relays swarm1000)
     add_test(NAME browser.replay-${mode}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run-replay-test.sh $<TARGET_FILE:swarmnet>
         ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser-${mode} ${mode})

@@ -8,7 +8,7 @@ file(GLOB swarmnet_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 # (cmake/embed-files.cmake); `swarmnet replay` inlines them into the page.
 set(swarmnet_viewer_dir ${PROJECT_SOURCE_DIR}/viewer)
 # The scripts in the order they are concatenated (one concern each).
-set(swarmnet_viewer_js decode geometry draw charts controls main)
+set(swarmnet_viewer_js decode geometry draw relays charts controls main)
 list(TRANSFORM swarmnet_viewer_js PREPEND ${swarmnet_viewer_dir}/src/)
 list(TRANSFORM swarmnet_viewer_js APPEND .js)
 list(JOIN swarmnet_viewer_js "|" swarmnet_viewer_js_joined)

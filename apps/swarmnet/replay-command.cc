@@ -434,6 +434,29 @@ json RunData(results::ResultsDb& db, int64_t run_id, const RunRecord& r) {
     }
     if (!routes.empty()) d["routes"] = std::move(routes);
   }
+  // --- aerial relays (schema 3; docs/models/aerial-relays.md) ---
+  if (HasTable(db, "relay_nodes")) {
+    SqliteStatement q(c,
+                      "SELECT node, altitude_m, flight_distance_m, airtime_s, frames "
+                      "FROM relay_nodes WHERE run_id = ?1 ORDER BY node");
+    q.Bind(1, run_id);
+    json nodes = json::array();
+    // NULL reads as NaN, written as null.
+    while (q.Step())
+      nodes.push_back({q.Int64(0), Num(q.Real(1)), Num(q.Real(2)), Num(q.Real(3)),
+                       q.IsNull(4) ? json(nullptr) : json(q.Int64(4))});
+    if (!nodes.empty()) {
+      // [t_s, kind, node, x, y] in time order (the table's own order breaks ties).
+      SqliteStatement e(c,
+                        "SELECT t_s, kind, node, x, y FROM relay_events WHERE run_id = ?1 "
+                        "ORDER BY t_s, rowid");
+      e.Bind(1, run_id);
+      json marks = json::array();
+      while (e.Step())
+        marks.push_back({Num(e.Real(0)), e.Text(1), e.Int64(2), Num(e.Real(3)), Num(e.Real(4))});
+      d["relays"] = {{"nodes", std::move(nodes)}, {"events", std::move(marks)}};
+    }
+  }
   return d;
 }
 

@@ -2,13 +2,14 @@
 // chromium package) driven by playwright-core (docs/VIEWER.md):
 //
 //   node replay-test.mjs PAGE.html --vehicles N --obstacles N --threats N
-//        [--links yes|no] [--screenshot FILE.png] [--measure FRAMES]
+//        [--links yes|no] [--relays N] [--screenshot FILE.png] [--measure FRAMES]
 //
 // Checks that the page loads with no console errors, draws the expected
 // numbers of vehicles, obstacles and threats, that play advances time, the
 // slider seeks, the step button and the arrow keys step one snapshot,
 // hovering a vehicle shows its details, and that the link/route layers are
-// drawn (--links yes) or shown as absent (--links no). --measure plays
+// drawn (--links yes) or shown as absent (--links no); --relays N that N
+// AVs, request marks and a dispatch are drawn (0: the layer is absent). --measure plays
 // FRAMES animation frames and prints the frame times as JSON. Exit 0 when
 // every check passes, 1 otherwise (each failure printed).
 import { chromium } from "playwright-core";
@@ -60,6 +61,9 @@ try {
   await page.locator("#slider").fill(String(target));
   let c = await page.evaluate(() => window.swarmnetViewer.cursor);
   check(c === target, `slider seeks to snapshot ${target} (cursor ${c})`);
+  // The clock is redrawn on the next animation frame: wait for it (up to 2 s).
+  await page.waitForFunction((k) => document.getElementById("clock").textContent.includes(`snapshot ${k} `), target,
+    { timeout: 2000 }).catch(() => {});
   const clock = await page.textContent("#clock");
   check(clock.includes(`snapshot ${target} `), `the clock shows snapshot ${target}: "${clock}"`);
 
@@ -109,6 +113,51 @@ try {
     check(drawn.routes > 0, `routes drawn (up to ${drawn.routes} in a snapshot)`);
   } else {
     check(boxes.links && boxes.routes, "without link_snapshots the link and route layers are marked absent");
+  }
+  // The aerial-relay layer (--relays N: the run's relay_nodes rows; 0: the
+  // layer must be marked absent).
+  const relays = opt("relays");
+  if (relays !== undefined) {
+    const absent = await page.evaluate(() => document.getElementById("layer-relays").disabled);
+    if (Number(relays) === 0) {
+      check(absent, "without relay_nodes the relay layer is marked absent");
+    } else {
+      check(!absent, "the relay layer is available");
+      const seen = { relays: 0, requests: 0, retransmissions: 0, dispatched: 0, at: -1 };
+      for (let k = 0; k < S; k++) {
+        const s = await page.evaluate((kk) => window.swarmnetViewer.seek(kk), k);
+        seen.relays = Math.max(seen.relays, s.relays); seen.requests = Math.max(seen.requests, s.requests);
+        if (s.dispatched > 0 && seen.at < 0) seen.at = k;
+        seen.dispatched = Math.max(seen.dispatched, s.dispatched);
+      }
+      st = await page.evaluate(() => window.swarmnetViewer.seek(0));
+      check(st.relays === Number(relays), `AVs drawn: ${st.relays}, expected ${relays}`);
+      check(st.vehicles === expected.vehicles, `AVs are not counted as vehicles (${st.vehicles} vehicles)`);
+      check(seen.requests > 0, `request marks drawn (up to ${seen.requests} in a snapshot)`);
+      check(seen.dispatched > 0, `an AV is shown dispatched (first at snapshot ${seen.at})`);
+      // Hover the first AV where it is dispatched: its details.
+      await page.evaluate((k) => window.swarmnetViewer.seek(k), Math.max(0, seen.at));
+      const av = await page.evaluate(() => {
+        const a = window.swarmnetViewer.app, m = a.model, p = { x: 0, y: 0 }, node = m.relays.nodes[0].node;
+        SN.positionAt(m, node, a.cursor, p);
+        const r = a.canvas.getBoundingClientRect();
+        return { x: r.left + a.view.sx(p.x), y: r.top + a.view.sy(p.y) };
+      });
+      await page.mouse.move(av.x, av.y);
+      await page.waitForTimeout(100);
+      const avTip = await page.evaluate(() => { const t = document.getElementById("tooltip"); return t.hidden ? "" : t.textContent; });
+      check(/^AV \d+ \(node \d+\)/.test(avTip) && avTip.includes("altitude") && avTip.includes("airtime"),
+        `hovering an AV shows its details: "${avTip.replace(/\n/g, " | ")}"`);
+      await page.mouse.move(5, 5);
+      const now = await page.textContent("#now");
+      check(now.includes("relays: "), "the Now panel has the relay line");
+      // Key 9 toggles the ninth layer: the relays.
+      await page.focus("#map");
+      await page.keyboard.press("9");
+      st = await page.evaluate(() => { window.swarmnetViewer.app.draw(); return window.swarmnetViewer.stats; });
+      check(st.relays === 0, `key 9 hides the relay layer (${st.relays} AVs drawn)`);
+      await page.keyboard.press("9");
+    }
   }
   // Toggling a layer by key: 1 = obstacles.
   await page.focus("#map");

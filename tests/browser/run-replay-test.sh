@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
 # The replay viewer end to end in headless Chromium (docs/VIEWER.md):
 #
-#   run-replay-test.sh SWARMNET SOURCE_DIR WORK_DIR fig2|swarm1000
+#   run-replay-test.sh SWARMNET SOURCE_DIR WORK_DIR fig2|relays|swarm1000
 #
 # fig2: records the Fig. 2 run, replays it as recorded (the link, route and
 #   connectivity layers must show as absent), records it again with the link
 #   graph on (connectivity.enabled, record_links) and replays that with those
 #   layers; replay-test.mjs checks both pages (console
 #   clean, vehicles/obstacles/threats drawn, play, slider, step, keys, hover)
-#   and saves WORK_DIR/replay-fig2.png.
+#   and saves WORK_DIR/replay-fig2.png; the relay layer must show as absent.
+# relays: a 20 s run of examples/scenarios/fig3-relays.toml (an AV is
+#   dispatched at 3 s) replayed: the AVs drawn (as many as relay_nodes
+#   rows, not counted as vehicles), request marks, a dispatch, AV hover
+#   details; saves WORK_DIR/replay-relays.png.
 # swarm1000: a synthetic 1 000-vehicle, 100-snapshot run (make-fixture.py
 #   swarm) replayed and played for 300 frames; prints the page's size and
 #   the frame times, and fails if a frame takes 250 ms or more to draw on
@@ -47,7 +51,8 @@ case "$MODE" in
     O=$(count fig2.db "SELECT count(*) FROM world WHERE run_id = 1 AND kind = 'obstacle'")
     T=$(count fig2.db "SELECT count(DISTINCT threat) FROM threat_snapshots WHERE run_id = 1")
     "$SWARMNET" replay fig2.db --out plain.html
-    node "$HERE/replay-test.mjs" plain.html --vehicles "$V" --obstacles "$O" --threats "$T" --links no
+    node "$HERE/replay-test.mjs" plain.html --vehicles "$V" --obstacles "$O" --threats "$T" --links no \
+      --relays 0
     # The same run with the link graph recorded (connectivity.*): the link,
     # route and connectivity layers from the simulator's own tables.
     "$SWARMNET" run fig2 --set connectivity.enabled=true --set connectivity.record_links=true \
@@ -56,6 +61,23 @@ case "$MODE" in
     "$SWARMNET" replay links.db --run 1 --out links.html
     node "$HERE/replay-test.mjs" links.html --vehicles "$V" --obstacles "$O" --threats "$T" \
       --links yes --screenshot "$WORK/replay-fig2.png"
+    ;;
+  relays)
+    # Fig. 3 with event-triggered aerial relays, 20 s: the first dispatch is
+    # at 3 s, requests (with retransmissions) and acks follow.
+    "$SWARMNET" run "$SRC/examples/scenarios/fig3-relays.toml" --set run.duration=20 \
+      --db relays.db --no-progress >run.txt
+    A=$(count relays.db "SELECT count(*) FROM relay_nodes WHERE run_id = 1")
+    V=$(count relays.db "SELECT count(DISTINCT node) FROM trajectories WHERE run_id = 1
+      AND node NOT IN (SELECT node FROM relay_nodes WHERE run_id = 1)")
+    O=$(count relays.db "SELECT count(*) FROM world WHERE run_id = 1 AND kind = 'obstacle'")
+    T=$(count relays.db "SELECT count(DISTINCT threat) FROM threat_snapshots WHERE run_id = 1")
+    [ "$A" -gt 0 ] || { echo "FAIL: no relay_nodes rows" >&2; exit 1; }
+    [ "$(count relays.db "SELECT count(*) FROM relay_events WHERE run_id = 1 AND kind = 'dispatch'")" -gt 0 ] ||
+      { echo "FAIL: no dispatch in relay_events" >&2; exit 1; }
+    "$SWARMNET" replay relays.db --out relays.html
+    node "$HERE/replay-test.mjs" relays.html --vehicles "$V" --obstacles "$O" --threats "$T" \
+      --links no --relays "$A" --screenshot "$WORK/replay-relays.png"
     ;;
   swarm1000)
     "$SWARMNET" run fig2 --set run.duration=1 --db swarm.db --no-progress >run.txt
@@ -74,7 +96,7 @@ sys.exit(0 if m["mean_draw_ms"] < 250 else 1)
 PY
     ;;
   *)
-    echo "run-replay-test.sh: unknown mode '$MODE' (allowed: fig2, swarm1000)" >&2
+    echo "run-replay-test.sh: unknown mode '$MODE' (allowed: fig2, relays, swarm1000)" >&2
     exit 2
     ;;
 esac

@@ -14,6 +14,7 @@ SN.LAYERS = [
   ["links", "links", true, "links"],
   ["routes", "DSR routes", true, "routes"],
   ["articulation", "articulation points", true, "articulation"],
+  ["relays", "aerial relays", true, "relays"],
   ["knowledge", "colour by knowledge age", false, "known"],
 ];
 
@@ -61,7 +62,7 @@ SN.Controls = class {
     if (e.target && (e.target.tagName === "SELECT" || (e.target.tagName === "INPUT" && e.target.type === "range"))) {
       if (e.key !== " ") return;  // the slider and the speed menu keep their own arrow keys
     }
-    const n = Number(e.key);
+    const n = e.key === "0" ? 10 : Number(e.key);  // 0 toggles the tenth layer
     if (e.key === " ") app.toggle();
     else if (e.key === "ArrowRight") app.step(e.shiftKey ? 10 : 1);
     else if (e.key === "ArrowLeft") app.step(e.shiftKey ? -10 : -1);

@@ -75,6 +75,7 @@ SN.decode = function (d) {
   m.orbitById = {};
   for (const o of m.orbits) m.orbitById[o.id] = o;
   m.params = Object.fromEntries(d.params || []);
+  SN.decodeRelays(m, d);
   m.bounds = SN.boundsOf(m);
   return m;
 };

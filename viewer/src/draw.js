@@ -23,7 +23,8 @@ SN.drawFrame = function (ctx, m, view, c, layers, focus) {
   const k = Math.max(0, Math.min(m.S - 1, Math.floor(c)));
   const t = m.times[k] + (Math.min(c, m.S - 1) - k) * ((m.times[k + 1] ?? m.times[k]) - m.times[k]);
   const stats = { snapshot: k, t, vehicles: 0, alive: 0, destroyed: 0, arrived: 0, obstacles: 0,
-    threats: 0, links: 0, linked: 0, obstructed: 0, routes: 0, trails: 0, articulation: 0 };
+    threats: 0, links: 0, linked: 0, obstructed: 0, routes: 0, trails: 0, articulation: 0,
+    relays: 0, requests: 0, acks: 0, lost: 0, dispatched: 0, relayRequests: 0 };
   ctx.save();
   ctx.clearRect(0, 0, view.w, view.h);
   ctx.fillStyle = "#fff";
@@ -99,6 +100,7 @@ SN.drawFrame = function (ctx, m, view, c, layers, focus) {
       ctx.strokeStyle = SN.vehicleColour(h, m.N > 100 ? 0.35 : 0.7);
       ctx.beginPath();
       for (let i = h; i < m.N; i += SN.VEHICLE_HUES) {
+        if (m.isRelay[i]) continue;  // the relay layer draws the AVs' flights
         let open = false;
         for (let s = k0; s <= k; s++) {
           const a = (s * m.N + i) * 2;
@@ -181,7 +183,7 @@ SN.drawFrame = function (ctx, m, view, c, layers, focus) {
   const byColour = new Map();
   const destroyed = [];
   for (let i = 0; i < m.N; i++) {
-    if (!SN.positionAt(m, i, c, p)) continue;
+    if (m.isRelay[i] || !SN.positionAt(m, i, c, p)) continue;
     stats.vehicles++;
     if (!m.alive[k * m.N + i] || m.destroyedAt[i] <= t) { destroyed.push(X(p.x), Y(p.y)); stats.destroyed++; continue; }
     stats.alive++;
@@ -235,11 +237,13 @@ SN.drawFrame = function (ctx, m, view, c, layers, focus) {
       ctx.beginPath(); ctx.arc(X(p.x), Y(p.y), r + 8 + 6 * ((t - e.t) / pulse), 0, 2 * Math.PI); ctx.stroke();
     }
   }
+  // --- aerial relays: AVs, their flights, dispatch/recall, requests ---
+  if (layers.relays && m.relays) SN.drawRelays(ctx, m, view, c, t, stats);
   // --- ids ---
   if (layers.ids && (m.N <= 80 || view.scale > 8)) {
     ctx.fillStyle = "#111"; ctx.font = "11px sans-serif"; ctx.textBaseline = "bottom";
     for (let i = 0; i < m.N; i++) {
-      if (!SN.positionAt(m, i, c, p)) continue;
+      if (m.isRelay[i] || !SN.positionAt(m, i, c, p)) continue;
       const x = X(p.x), y = Y(p.y);
       if (x < -20 || y < -20 || x > view.w + 20 || y > view.h + 20) continue;
       ctx.fillText(String(i), x + r + 1, y - r);
@@ -258,7 +262,8 @@ SN.drawFrame = function (ctx, m, view, c, layers, focus) {
 
 // A node's position: a vehicle from the trajectories, the server where it stands.
 SN.nodePosition = function (m, node, c, out) {
-  if (node >= 0 && node < m.N) return SN.positionAt(m, node, c, out);
+  // (With relays the server's id is below N: it has no trajectory rows.)
+  if (node >= 0 && node < m.N && SN.positionAt(m, node, c, out)) return out;
   if (m.server && node === m.server.id) { out.x = m.server.x; out.y = m.server.y; return out; }
   return null;
 };

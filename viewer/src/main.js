@@ -24,7 +24,8 @@ SN.App = class {
     const r = this.model.raw.run, m = this.model;
     document.getElementById("title").textContent = `${r.scenario} \u2014 run_id ${r.run_id}`;
     document.getElementById("run-info").textContent =
-      `${r.algorithm}, seed ${r.seed} run ${r.run}; ${m.N} vehicles, ${m.S} snapshots ` +
+      `${r.algorithm}, seed ${r.seed} run ${r.run}; ${m.vehicleCount} vehicles` +
+      (m.relays ? ` and ${m.relays.nodes.length} AVs` : "") + `, ${m.S} snapshots ` +
       `of ${m.raw.snapshot_s} s; swarmnet ${r.swarmnet_version}`;
     const key = document.getElementById("link-key");
     key.innerHTML = m.links
@@ -109,6 +110,7 @@ SN.App = class {
       lines.push(`flow ${f.id}: ${v === null ? "-" : (v / 1e3).toFixed(1) + " kbit/s"}` +
         (path ? `, route ${path.length ? path.join(" ") : "none"}` : ""));
     }
+    if (m.relays) lines.push(SN.relayLine(m, s.t));
     if (m.connectivity) {
       const c = m.connectivity;
       lines.push(`\u03bb2 = ${SN.fixed(c.lambda2[k], 3)}, components ${c.components[k] ?? "-"}, ` +
@@ -147,6 +149,7 @@ SN.App = class {
     if (focus.node !== null && focus.node !== undefined) {
       const i = focus.node, t = m.times[k];
       SN.positionAt(m, i, this.cursor, p);
+      if (m.isRelay[i]) { this.controls.showTip(SN.relayDetails(m, i, k, p), x, y); return; }
       const state = m.destroyedAt[i] <= t || !m.alive[k * m.N + i] ? "destroyed" + (Number.isFinite(m.destroyedAt[i]) ? ` at ${m.destroyedAt[i].toFixed(1)} s` : "")
         : m.arrivedAt[i] <= t ? `at the target since ${m.arrivedAt[i].toFixed(1)} s` : "alive";
       text = `vehicle ${i} (${state})\nposition (${p.x.toFixed(2)}, ${p.y.toFixed(2)}) m`;
