@@ -325,7 +325,7 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
     mon.Add(n, *devices[n], all[n].Get<MobilityModel>());
     mon.SetActive([&ctl, n](uint32_t node) { return node >= n || ctl.Alive(node); });
     std::unordered_map<uint32_t, uint32_t> node_of_address;
-    const InternetStackHelper stack;
+    const InternetStackHelper stack = internet;  // its prefix: the one Install used
     for (uint32_t i = 0; i <= n; ++i) node_of_address[stack.AddressOf(i).ToUint32()] = i;
     ctl.slot_begin.Connect([&st, &result, &mon, node_of_address, stack](uint32_t k, Time t) {
       const ConnectivitySnapshot snap = mon.Measure(k);

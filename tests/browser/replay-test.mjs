@@ -2,7 +2,7 @@
 // chromium package) driven by playwright-core (docs/VIEWER.md):
 //
 //   node replay-test.mjs PAGE.html --vehicles N --obstacles N --threats N
-//        [--links yes|no] [--relays N] [--screenshot FILE.png] [--measure FRAMES]
+//        [--links yes|no [--routes no]] [--relays N] [--screenshot FILE.png] [--measure FRAMES]
 //
 // Checks that the page loads with no console errors, draws the expected
 // numbers of vehicles, obstacles and threats, that play advances time, the
@@ -21,6 +21,7 @@ const page_file = args[0];
 const opt = (name, dflt) => { const i = args.indexOf("--" + name); return i < 0 ? dflt : args[i + 1]; };
 const expected = { vehicles: Number(opt("vehicles")), obstacles: Number(opt("obstacles")), threats: Number(opt("threats", "0")) };
 const links = opt("links", "no") === "yes";
+const routes = opt("routes", "yes") === "yes";  // with --links yes: --routes no for a run without flows
 const failures = [];
 const check = (ok, what) => { console.log(`${ok ? "ok  " : "FAIL"} ${what}`); if (!ok) failures.push(what); };
 
@@ -102,7 +103,7 @@ try {
   st = await page.evaluate(() => window.swarmnetViewer.stats);
   const boxes = await page.evaluate(() => ({ links: document.getElementById("layer-links").disabled, routes: document.getElementById("layer-routes").disabled }));
   if (links) {
-    check(!boxes.links && !boxes.routes, "the link and route layers are available");
+    check(!boxes.links && boxes.routes !== routes, `the link${routes ? " and route layers are" : " layer is"} available`);
     let drawn = { links: 0, routes: 0 };
     for (let k = 0; k < S; k++) {
       const s = await page.evaluate((kk) => window.swarmnetViewer.seek(kk), k);
@@ -110,7 +111,8 @@ try {
       if (drawn.links && drawn.routes) break;
     }
     check(drawn.links > 0, `links drawn (up to ${drawn.links} in a snapshot)`);
-    check(drawn.routes > 0, `routes drawn (up to ${drawn.routes} in a snapshot)`);
+    if (routes) check(drawn.routes > 0, `routes drawn (up to ${drawn.routes} in a snapshot)`);
+    else check(boxes.routes, "a run without flows has the route layer marked absent");
   } else {
     check(boxes.links && boxes.routes, "without link_snapshots the link and route layers are marked absent");
   }

@@ -13,8 +13,9 @@
 #   dispatched at 3 s) replayed: the AVs drawn (as many as relay_nodes
 #   rows, not counted as vehicles), request marks, a dispatch, AV hover
 #   details; saves WORK_DIR/replay-relays.png.
-# swarm1000: a synthetic 1 000-vehicle, 100-snapshot run (make-fixture.py
-#   swarm) replayed and played for 300 frames; prints the page's size and
+# swarm1000: a real 1 000-vehicle, 21-snapshot run of the swarm scenario
+#   (no flows, Algorithm 1, 20 s, connectivity.enabled with lambda2
+#   skipped) replayed and played for 300 frames; prints the page's size and
 #   the frame times, and fails if a frame takes 250 ms or more to draw on
 #   average (a bound meant to catch a regression to per-vehicle DOM or
 #   unbatched drawing, not a performance claim).
@@ -80,12 +81,23 @@ case "$MODE" in
       --links no --relays "$A" --screenshot "$WORK/replay-relays.png"
     ;;
   swarm1000)
-    "$SWARMNET" run fig2 --set run.duration=1 --db swarm.db --no-progress >run.txt
-    ID=$(python3 "$HERE/make-fixture.py" swarm swarm.db 1000 100)
-    "$SWARMNET" replay swarm.db --run "$ID" --out swarm1000.html
+    # A real 1 000-vehicle run of the swarm scenario, kept cheap: no flows,
+    # Algorithm 1 (no knowledge exchange), 20 s (21 snapshots), the link
+    # graph measured every snapshot (links only; lambda2 is skipped above
+    # 500 nodes, so NULL).
+    "$SWARMNET" run swarm --set swarm.vehicles=1000 --set swarm.flows_per_group=0 \
+      --set controller.algorithm=1 --set run.duration=20 --set connectivity.enabled=true \
+      --set connectivity.max_eigen_nodes=500 --db swarm.db --no-progress >run.txt
+    V=$(count swarm.db "SELECT count(DISTINCT node) FROM trajectories WHERE run_id = 1")
+    O=$(count swarm.db "SELECT count(*) FROM world WHERE run_id = 1 AND kind = 'obstacle'")
+    T=$(count swarm.db "SELECT count(DISTINCT threat) FROM threat_snapshots WHERE run_id = 1")
+    [ "$V" = 1000 ] || { echo "FAIL: $V vehicles in the run, expected 1000" >&2; exit 1; }
+    [ "$(count swarm.db "SELECT count(*) FROM connectivity WHERE run_id = 1 AND lambda2 IS NULL")" -gt 0 ] ||
+      { echo "FAIL: lambda2 should be NULL above connectivity.max_eigen_nodes" >&2; exit 1; }
+    "$SWARMNET" replay swarm.db --run 1 --out swarm1000.html
     echo "page size: $(stat -c %s swarm1000.html) bytes"
-    node "$HERE/replay-test.mjs" swarm1000.html --vehicles 1000 --obstacles 3 --threats 2 \
-      --links yes --measure 300 | tee browser.txt
+    node "$HERE/replay-test.mjs" swarm1000.html --vehicles "$V" --obstacles "$O" --threats "$T" \
+      --links yes --routes no --relays 0 --measure 300 | tee browser.txt
     python3 - browser.txt <<'PY'
 import json, sys
 line = [l for l in open(sys.argv[1]) if l.startswith("frame-times ")][0]

@@ -80,9 +80,12 @@ SN.drawRelays = function (ctx, m, view, c, t, stats) {
     if (open && SN.positionAt(m, a.node, c, p)) ctx.lineTo(X(p.x), Y(p.y));
   }
   ctx.stroke();
-  // Dispatch (purple) / recall (grey): a line from the AV to its target.
+  // Dispatch (purple) / recall (grey): a line from the AV to its target,
+  // for a couple of snapshots (a dispatched AV follows the center's plan
+  // of every slot after that, which relay_events does not record).
+  const span = SN.RELAY_MARK_SNAPSHOTS * (m.raw.snapshot_s || 1);
   for (const e of st.last.values()) {
-    if (!SN.positionAt(m, e.node, c, p) || e.x === null || e.y === null) continue;
+    if (t - e.t > span || !SN.positionAt(m, e.node, c, p) || e.x === null || e.y === null) continue;
     ctx.strokeStyle = e.kind === "dispatch" ? "rgba(106,61,154,0.9)" : "rgba(90,90,90,0.7)";
     ctx.setLineDash(e.kind === "dispatch" ? [6, 3] : [2, 4]); ctx.lineWidth = 1.5;
     ctx.beginPath(); ctx.moveTo(X(p.x), Y(p.y)); ctx.lineTo(X(e.x), Y(e.y)); ctx.stroke();
@@ -91,7 +94,6 @@ SN.drawRelays = function (ctx, m, view, c, t, stats) {
   }
   ctx.setLineDash([]);
   // Request / ack / lost marks at the vehicle, for a couple of snapshots.
-  const span = SN.RELAY_MARK_SNAPSHOTS * (m.raw.snapshot_s || 1);
   for (const e of m.relays.events) {
     if (e.t > t) break;
     if (t - e.t > span || e.kind === "dispatch" || e.kind === "recall") continue;
