@@ -45,4 +45,12 @@ w() { q "$1" "SELECT group_concat(x || ',' || y, ' ') FROM world WHERE kind = 'o
 "$swarmnet" scenarios --show swarm --set swarm.vehicles=8 --set run.duration=4 > s.toml
 "$swarmnet" run s.toml --no-progress --db d.db > /dev/null
 [ "$(w a.db)" = "$(w d.db)" ] || { echo "--show output builds another world"; exit 1; }
-echo "swarm N=8: recorded, identical across two runs, seed-dependent, round trip through --show"
+# Above 253 nodes the addresses leave 10.0.0.0/24: the connectivity
+# monitor's address map must use the same (shorter) prefix as the stack.
+"$swarmnet" run swarm --set swarm.vehicles=300 --set swarm.flows_per_group=0 \
+  --set controller.algorithm=1 --set run.duration=1 --set connectivity.enabled=true \
+  --set connectivity.max_eigen_nodes=100 --no-progress --db big.db > big.txt ||
+  { echo "swarm N=300 with connectivity.enabled failed:"; cat big.txt; exit 1; }
+[ "$(q big.db "SELECT count(*) FROM connectivity WHERE lambda2 IS NULL AND links > 0")" = 2 ] ||
+  { echo "N=300: expected 2 connectivity rows with links and lambda2 NULL"; exit 1; }
+echo "swarm N=8: recorded, identical across two runs, seed-dependent, round trip through --show; N=300 with connectivity"
