@@ -153,6 +153,15 @@ try {
       await page.mouse.move(5, 5);
       const now = await page.textContent("#now");
       check(now.includes("relays: "), "the Now panel has the relay line");
+      // N steps through vehicles and AVs, never the server's id (below N here).
+      const picked = await page.evaluate(() => {
+        const a = window.swarmnetViewer.app, out = [];
+        a.focus = null;
+        for (let j = 0; j < a.model.N; j++) { a.select(1); out.push(a.focus.node); }
+        a.focus = null;
+        return { out, server: a.model.server ? a.model.server.id : -1 };
+      });
+      check(!picked.out.includes(picked.server), `N/P selection skips the server's id ${picked.server} (${picked.out.join(" ")})`);
       // Key 9 toggles the ninth layer: the relays.
       await page.focus("#map");
       await page.keyboard.press("9");

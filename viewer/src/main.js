@@ -72,7 +72,10 @@ SN.App = class {
   select(d) {
     const N = this.model.N;
     const cur = this.focus && this.focus.node !== undefined && this.focus.node !== null ? this.focus.node : d > 0 ? -1 : 0;
-    this.focus = { node: (cur + d + N) % N, link: null, keyboard: true };
+    let node = (cur + d + N) % N;
+    // With AVs the server's id is below N, a slot without trajectory rows.
+    if (this.model.server && node === this.model.server.id && N > 1) node = (node + d + N) % N;
+    this.focus = { node, link: null, keyboard: true };
     this.requestDraw();
   }
   requestDraw() { this.dirty = true; }
