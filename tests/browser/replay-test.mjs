@@ -62,9 +62,6 @@ try {
   await page.locator("#slider").fill(String(target));
   let c = await page.evaluate(() => window.swarmnetViewer.cursor);
   check(c === target, `slider seeks to snapshot ${target} (cursor ${c})`);
-  // The clock is redrawn on the next animation frame: wait for it (up to 2 s).
-  await page.waitForFunction((k) => document.getElementById("clock").textContent.includes(`snapshot ${k} `), target,
-    { timeout: 2000 }).catch(() => {});
   const clock = await page.textContent("#clock");
   check(clock.includes(`snapshot ${target} `), `the clock shows snapshot ${target}: "${clock}"`);
 
