@@ -307,6 +307,7 @@ void SwarmScenario::Validate() const {
     Positive(relays.max_speed, "relays.max_speed");
     Positive(relays.r1, "relays.r1");
     Positive(relays.r2, "relays.r2");
+    NonNegative(relays.r_ground, "relays.r_ground");
     if (relays.port == 0) Bad("relays.port", "must be 1..65535");
     if (exchange == ExchangeMode::kInband && relays.port == control_port) {
       Bad("relays.port",

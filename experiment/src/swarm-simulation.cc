@@ -39,6 +39,16 @@ namespace swarmnet {
 
 namespace {
 
+std::unique_ptr<RelayPlanner> MakePlanner(RelayPlannerKind kind) {
+  switch (kind) {
+    case RelayPlannerKind::kAnnealing:
+      return std::make_unique<AnnealingPlanner>();
+    case RelayPlannerKind::kChainCover:
+      return std::make_unique<ChainCoverPlanner>();
+  }
+  throw std::invalid_argument("unknown relays.planner");
+}
+
 // One node_stats row per counter, named by the counters' own field table.
 template <DescribedCounters C>
 void AddStats(SwarmResult& r, uint32_t node, const char* layer, const C& c) {
@@ -263,7 +273,7 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   if (avs > 0) {
     RelayServiceConfig rc;
     rc.mode = sc.relays.mode;
-    rc.plan = {sc.relays.r1, sc.relays.r2, avs};
+    rc.plan = {sc.relays.r1, sc.relays.r2, avs, sc.relays.r_ground};
     rc.max_speed = sc.relays.max_speed;
     rc.port = sc.relays.port;
     rc.slot = Seconds(sc.snapshot);
@@ -274,7 +284,7 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
     rc.renew_interval = Seconds(sc.relays.renew_interval);
     rc.hold_time = Seconds(sc.relays.hold_time);
     RelayService& rs =
-        *(st.relays = &sim.Make<RelayService>(sim, ctl, rc, std::make_unique<ChainCoverPlanner>()));
+        *(st.relays = &sim.Make<RelayService>(sim, ctl, rc, MakePlanner(sc.relays.planner)));
     for (uint32_t i = 0; i < n; ++i) rs.AddVehicle(i, all[i], *mobility[i], *devices[i]);
     rs.SetCenter(all[n], sc.server);
     for (uint32_t k = 0; k < avs; ++k) {

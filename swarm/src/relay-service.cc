@@ -239,7 +239,9 @@ void RelayService::Place() {
     }
     RelayPlanConfig pc = config_.plan;
     pc.max_relays = relays_.size();
-    targets = planner_->Plan(ground, center_, pc).relays;
+    RelayPlan plan = planner_->Plan(ground, center_, pc);
+    if (!plan.Complete()) ++counters_.plans_short;
+    targets = std::move(plan.relays);
   }
   for (size_t i = 0; i < relays_.size(); ++i) {
     Relay& r = relays_[i];

@@ -34,7 +34,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using Ref = std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*,
                          std::string*, Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*,
                          ExchangeMode*, WifiStandard*, FaultKind*, InterferenceModel*,
-                         CaptureModel*, StepMethod*, RelayMode*>;
+                         CaptureModel*, StepMethod*, RelayMode*, RelayPlannerKind*>;
 
 // Allowed interval of a number (closed unless *_open).
 struct Range {
@@ -254,6 +254,11 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
       {"relays.r1", SN_REF(S, s.relays.r1), kPositive,
        "an AV covers ground vehicles within this horizontal distance [m]"},
       {"relays.r2", SN_REF(S, s.relays.r2), kPositive, "longest AV-AV / AV-center hop [m]"},
+      {"relays.planner", SN_REF(S, s.relays.planner), kAny,
+       "placement: annealing (fewest AVs, deterministic annealing) or chain-cover (greedy)"},
+      {"relays.r_ground", SN_REF(S, s.relays.r_ground), kNonNegative,
+       "annealing: ground vehicles within this distance form one cluster (already talk) [m]; "
+       "0: every vehicle must be within r1 of an AV"},
       {"relays.port", SN_REF(S, s.relays.port), {1, 65535}, "UDP port of requests and acks"},
       {"relays.loss_threshold",
        SN_REF(S, s.relays.loss_threshold),

@@ -114,15 +114,19 @@ struct SwarmLayoutSpec {
 // AV nodes are numbered after the server: n+1 .. n+count.
 struct RelaySpec {
   RelayMode mode = RelayMode::kNone;  // none | always | event
-  uint32_t count = 2;                 // AVs available at the center
-  double altitude = 20;               // m, flight altitude
-  double max_speed = 5;               // m/s
-  double r1 = 25;                     // m, AV-ground coverage radius (horizontal)
-  double r2 = 40;                     // m, longest AV-AV / AV-center hop
-  uint16_t port = 5100;               // UDP port of requests and acks
-  double loss_threshold = 0.3;        // failed share of unicast frames in a slot
-  uint32_t discovery_threshold = 3;   // Route Requests originated in a slot
-  double retry_timeout = 0.5;         // s, first retransmission of a request; doubles
+  // annealing | chain-cover (docs/models/aerial-relays.md)
+  RelayPlannerKind planner = RelayPlannerKind::kAnnealing;
+  uint32_t count = 2;    // AVs available at the center
+  double altitude = 20;  // m, flight altitude
+  double max_speed = 5;  // m/s
+  double r1 = 25;        // m, AV-ground coverage radius (horizontal)
+  double r2 = 40;        // m, longest AV-AV / AV-center hop
+  // m, ground vehicles this close form one cluster (annealing); 0: singletons
+  double r_ground = 0;
+  uint16_t port = 5100;              // UDP port of requests and acks
+  double loss_threshold = 0.3;       // failed share of unicast frames in a slot
+  uint32_t discovery_threshold = 3;  // Route Requests originated in a slot
+  double retry_timeout = 0.5;        // s, first retransmission of a request; doubles
   uint32_t max_retries = 4;
   double renew_interval = 5;  // s, renewal while the criterion holds after an ack
   double hold_time = 10;      // s, AVs stay while a request is younger than this

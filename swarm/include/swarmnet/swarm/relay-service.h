@@ -111,7 +111,10 @@ class RelayService : public SimObject {
     uint64_t requests_lost = 0;      // given up after max_retries
     uint64_t requests_cleared = 0;   // criterion cleared before the ack came
     uint64_t dispatches = 0, recalls = 0;
-    static constexpr std::array<CounterField<Counters>, 8> kFields{{
+    // Placements that fell short (RelayPlan::Complete() false): relays.count
+    // AVs were too few, so the best placement of that many was flown.
+    uint64_t plans_short = 0;
+    static constexpr std::array<CounterField<Counters>, 9> kFields{{
         {"relay_requests_sent", &Counters::requests_sent},
         {"relay_request_retransmissions", &Counters::request_retransmissions},
         {"relay_requests_received", &Counters::requests_received},
@@ -120,6 +123,7 @@ class RelayService : public SimObject {
         {"relay_requests_cleared", &Counters::requests_cleared},
         {"relay_dispatches", &Counters::dispatches},
         {"relay_recalls", &Counters::recalls},
+        {"relay_plans_short", &Counters::plans_short},
     }};
   };
   const Counters& GetCounters() const { return counters_; }
