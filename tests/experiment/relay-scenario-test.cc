@@ -120,6 +120,45 @@ TEST(RelayScenario, UnansweredRequestsAreRetriedThenCountedLost) {
   for (const auto& a : r.relay_nodes) EXPECT_EQ(a.flight_distance_m, 0);
 }
 
+// relays.planner on the 16-vehicle swarm world (four groups of four, 40 m
+// apart; r1 = 15, r2 = 30, at most 8 AVs): the annealing default places
+// all AVs it needs at t = 0 within the budget, the greedy chain-cover
+// needs more than 8 and says so in relay_plans_short; a run repeats.
+SwarmScenario SwarmWithRelays(RelayPlannerKind planner) {
+  SwarmScenario s = SwarmWorldScenario(16);
+  s.relays.mode = RelayMode::kAlways;
+  s.relays.count = 8;
+  s.relays.r1 = 15;
+  s.relays.r2 = 30;
+  s.relays.planner = planner;
+  s.duration = 10;
+  return s;
+}
+
+TEST(RelayScenario, AnnealingUsesFewerAvsThanChainCoverAndRepeats) {
+  auto dispatched_at_start = [](const SwarmResult& r) {
+    return std::count_if(r.relay_events.begin(), r.relay_events.end(),
+                         [](const RelayEvent& e) { return e.kind == "dispatch" && e.t_s == 0; });
+  };
+  ASSERT_EQ(SwarmScenario{}.relays.planner, RelayPlannerKind::kAnnealing);  // the default
+  const SwarmScenario sc = SwarmWithRelays(RelayPlannerKind::kAnnealing);
+  const uint32_t server = static_cast<uint32_t>(sc.vehicles.size());
+  const SwarmResult da = RunSwarmScenario(sc);
+  const SwarmResult again = RunSwarmScenario(sc);
+  const SwarmResult cc = RunSwarmScenario(SwarmWithRelays(RelayPlannerKind::kChainCover));
+  EXPECT_GE(dispatched_at_start(da), 1);
+  EXPECT_LT(dispatched_at_start(da), dispatched_at_start(cc));
+  EXPECT_EQ(dispatched_at_start(cc), 8);
+  EXPECT_EQ(Stat(da, server, "relay", "relay_plans_short"), 0);
+  EXPECT_GT(Stat(cc, server, "relay", "relay_plans_short"), 0);
+  ASSERT_EQ(da.relay_events.size(), again.relay_events.size());
+  for (size_t i = 0; i < da.relay_events.size(); ++i) {
+    EXPECT_EQ(da.relay_events[i].t_s, again.relay_events[i].t_s);
+    EXPECT_EQ(da.relay_events[i].x, again.relay_events[i].x);
+    EXPECT_EQ(da.relay_events[i].y, again.relay_events[i].y);
+  }
+}
+
 TEST(RelayScenario, ValidateNamesTheKey) {
   SwarmScenario s = Fig3(RelayMode::kEvent);
   s.relays.altitude = 0;
@@ -129,6 +168,18 @@ TEST(RelayScenario, ValidateNamesTheKey) {
           s.Validate();
         } catch (const std::invalid_argument& e) {
           EXPECT_NE(std::string(e.what()).find("relays.altitude"), std::string::npos);
+          throw;
+        }
+      },
+      std::invalid_argument);
+  s = Fig3(RelayMode::kEvent);
+  s.relays.r_ground = -1;
+  EXPECT_THROW(
+      {
+        try {
+          s.Validate();
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("relays.r_ground"), std::string::npos);
           throw;
         }
       },

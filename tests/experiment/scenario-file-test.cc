@@ -117,7 +117,11 @@ TEST(ScenarioFile, RelaysRoundTripAndStayOutOfTheTomlWhenDefault) {
   s.relays.altitude = 35.5;
   s.relays.hold_time = 2.5;
   s.relays.max_retries = 0;
+  s.relays.planner = RelayPlannerKind::kChainCover;
+  s.relays.r_ground = 7.5;
   const std::string toml = ToToml(s);
+  EXPECT_NE(toml.find("planner = \"chain-cover\""), std::string::npos) << toml;
+  EXPECT_NE(toml.find("r_ground = 7.5"), std::string::npos) << toml;
   EXPECT_NE(toml.find("[relays]\nmode = \"event\""), std::string::npos) << toml;
   const SwarmScenario back = ParseScenario(toml, "dump.toml");
   EXPECT_EQ(back.relays, s.relays);
@@ -126,6 +130,10 @@ TEST(ScenarioFile, RelaysRoundTripAndStayOutOfTheTomlWhenDefault) {
   ApplySet(set, "relays.mode=always");
   EXPECT_EQ(set.relays.mode, RelayMode::kAlways);
   EXPECT_THROW(ApplySet(set, "relays.mode=sometimes"), ScenarioError);
+  ApplySet(set, "relays.planner=chain-cover");
+  EXPECT_EQ(set.relays.planner, RelayPlannerKind::kChainCover);
+  EXPECT_THROW(ApplySet(set, "relays.planner=kmeans"), ScenarioError);
+  EXPECT_THROW(ApplySet(set, "relays.r_ground=-1"), ScenarioError);
 }
 
 TEST(ScenarioFile, EffectiveParamsListsEveryDocumentedKey) {

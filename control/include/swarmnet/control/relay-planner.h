@@ -1,8 +1,9 @@
 // Where the command center puts its aerial relays (AVs; issue #15, paper
 // Sec. V): from the ground positions it knows, the target positions of at
 // most `max_relays` AVs such that every ground vehicle is within `r1` of an
-// AV (horizontally) and the AVs, with the center as their root, form a
-// connected graph with hops no longer than `r2`.
+// AV (horizontally; for AnnealingPlanner: some vehicle of its cluster at
+// r_ground) and the AVs, with the center as their root, form a connected
+// graph with hops no longer than `r2`.
 //
 // RelayPlanner is the interface the center calls. AnnealingPlanner (the
 // default, scenario key relays.planner = "annealing") wraps the
