@@ -29,6 +29,7 @@
 #include <tuple>
 #include <vector>
 
+#include "open-results.h"
 #include "swarmnet/experiment/results/results-db.h"
 #include "swarmnet/experiment/version.h"
 
@@ -481,16 +482,8 @@ class PlotCommand final : public Command {
 
   int Run() override {
     if (!sweep_.empty() && param_.empty()) throw UsageError("--sweep needs --param");
-    // Opening an empty file would create the schema in it: plot only reads.
-    if (std::error_code size_ec; fs::file_size(db_, size_ec) == 0 && !size_ec) {
-      throw UsageError(db_ + ": empty file, not a results database");
-    }
     std::optional<results::ResultsDb> opened;
-    try {
-      opened.emplace(db_, SwarmnetVersion());
-    } catch (const results::ResultsDbOpenError& e) {
-      throw UsageError(e.what());
-    }
+    OpenResultsToRead(db_, opened);
     results::ResultsDb& db = *opened;
     std::error_code ec;
     fs::create_directories(out_, ec);

@@ -29,6 +29,7 @@
 #include <utility>
 #include <vector>
 
+#include "open-results.h"
 #include "swarmnet/experiment/results/results-db.h"
 #include "swarmnet/experiment/version.h"
 
@@ -519,16 +520,8 @@ class ReplayCommand final : public Command {
   }
 
   int Run() override {
-    // Opening an empty file would create the schema in it: replay only reads.
-    if (std::error_code size_ec; fs::file_size(db_, size_ec) == 0 && !size_ec) {
-      throw UsageError(db_ + ": empty file, not a results database");
-    }
     std::optional<results::ResultsDb> opened;
-    try {
-      opened.emplace(db_, SwarmnetVersion());
-    } catch (const results::ResultsDbOpenError& e) {
-      throw UsageError(e.what());
-    }
+    OpenResultsToRead(db_, opened);
     results::ResultsDb& db = *opened;
     const fs::path out = fs::absolute(out_);
     if (out.filename().empty() || fs::is_directory(out))
