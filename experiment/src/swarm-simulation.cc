@@ -333,10 +333,22 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
     ConnectivityMonitor& mon = *st.connectivity;
     for (uint32_t i = 0; i < n; ++i) mon.Add(i, *devices[i], *mobility[i]);
     mon.Add(n, *devices[n], all[n].Get<MobilityModel>());
-    mon.SetActive([&ctl, n](uint32_t node) { return node >= n || ctl.Alive(node); });
+    // AVs are vertices while they fly: a parked AV's radio is off, it neither
+    // relays nor hears (docs/models/connectivity.md). Without relays there
+    // are none, and the graph is the vehicles' and the center's as before.
+    for (uint32_t k = 0; k < avs; ++k) {
+      mon.Add(n + 1 + k, *devices[n + 1 + k], *st.relay_mobility[k]);
+    }
+    mon.SetActive([&ctl, &st, n](uint32_t node) {
+      if (node > n) return st.devices[node]->IsLinkUp();
+      return node == n || ctl.Alive(node);
+    });
     std::unordered_map<uint32_t, uint32_t> node_of_address;
     const InternetStackHelper stack = internet;  // its prefix: the one Install used
-    for (uint32_t i = 0; i <= n; ++i) node_of_address[stack.AddressOf(i).ToUint32()] = i;
+    // Vehicles, the center and the AVs: a route through an AV names it.
+    for (uint32_t i = 0; i < static_cast<uint32_t>(all.Size()); ++i) {
+      node_of_address[stack.AddressOf(i).ToUint32()] = i;
+    }
     ctl.slot_begin.Connect([&st, &result, &mon, node_of_address, stack](uint32_t k, Time t) {
       const ConnectivitySnapshot snap = mon.Measure(k);
       const GraphMetrics& m = snap.metrics;

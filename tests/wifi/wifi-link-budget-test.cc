@@ -53,6 +53,23 @@ TEST(WifiLinkBudget, InspectAgreesWithFrameSuccessRateAndSplitsTheLoss) {
   EXPECT_EQ(budget.Inspect(*net.dev[1], *net.dev[2], 104).obstruction_db, 0);
 }
 
+// An airborne end (an aerial relay, WirelessChannel::SetAltitude): Inspect
+// sees the altitude as the frames do, so the connectivity graph judges AV
+// links by the 3D line-of-sight link and not as shadowed ground links.
+TEST(WifiLinkBudget, InspectUsesTheAltitudeOfAnAirborneEnd) {
+  Net net({{0, 0}, {40, 0}}, true);
+  const WifiLinkBudget budget(Control());
+  const auto ground = budget.Inspect(*net.dev[0], *net.dev[1], 104);
+  ASSERT_GT(ground.obstruction_db, 1);  // the obstacle at (20, 0.5)
+  net.air->SetAltitude(net.dev[1]->Phy(), 20);
+  const auto up = budget.Inspect(*net.dev[0], *net.dev[1], 104);
+  EXPECT_EQ(up.obstruction_db, 0);
+  LinkEnds air{{0, 0}, {40, 0}, 1.5, 1.5, 0, 1};
+  air.rx_altitude_m = 20;
+  EXPECT_DOUBLE_EQ(up.total_loss_db, net.air->Loss().LossDb(air, net.dev[0]->Phy().FrequencyHz()));
+  EXPECT_DOUBLE_EQ(up.success, budget.FrameSuccessRate(*net.dev[0], *net.dev[1], 104));
+}
+
 TEST(WifiLinkBudget, InspectChangesNoChannelState) {
   Net net({{0, 0}, {30, 0}}, false);
   const WifiLinkBudget budget(Control());

@@ -159,7 +159,9 @@ WirelessChannel::LinkTerms WirelessChannel::InspectLink(const WifiPhy& tx,
                       ends_[t].height_m,
                       ends_[r].height_m,
                       tx.NodeId(),
-                      rx.NodeId()};
+                      rx.NodeId(),
+                      ends_[t].altitude_m,
+                      ends_[r].altitude_m};
   std::vector<double> per_term;
   LinkTerms out;
   out.total_loss_db = loss_->LossDb(link, frequency_hz_, &per_term);
