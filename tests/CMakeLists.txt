@@ -204,6 +204,20 @@ if(SWARMNET_BUILD_EXAMPLES)
   swarmnet_warnings(bianchi-table)
 endif()
 
+# The shadowing experiment (docs/EXPERIMENT-SHADOWING.md): scripts/relay-experiment
+# on 2 run numbers of 20 s gives every row and column finite, and each remedy's
+# runs do what its keys say (AVs from t = 0 and counted in the graph, requests
+# before any dispatch, the link term changes the paths, the loss rule drops
+# knowledge). Label validation: a statistical script, like scripts/validate;
+# the sanitizer pass of scripts/test leaves it out.
+if(TARGET swarmnet)
+  find_package(Python3 3.9 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME validation.relay-experiment
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/experiment/relay-experiment-test.py
+      ${PROJECT_SOURCE_DIR} $<TARGET_FILE:swarmnet> ${CMAKE_CURRENT_BINARY_DIR}/relay-experiment)
+  set_tests_properties(validation.relay-experiment PROPERTIES LABELS validation TIMEOUT 600)
+endif()
+
 # A user's script outside the tree builds against `cmake --install`.
 if(NOT SWARMNET_SANITIZE)
   add_test(NAME install.out-of-tree-script

@@ -77,6 +77,7 @@ EXCEPTIONS = [
      "script"),
     ("scripts/contour-following", "*", "160 full runs of Figs. 2-5, both step methods (minutes)",
      "script"),
+    ("scripts/relay-experiment", "*", "200 full runs of the shadowing experiment (minutes)", "script"),
     ("scripts/bench-swarm", "*", "the swarm scaling benchmark (minutes to hours)", "script"),
     ("scripts/bench-event-queue", "*", "Google Benchmark and callgrind runs of the hold model "
      "(tens of minutes)", "script"),
