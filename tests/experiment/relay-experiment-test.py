@@ -17,7 +17,8 @@ Usage: relay-experiment-test.py SOURCE_DIR SWARMNET SCRATCH_DIR
    first request, and requests were sent; (d) the trajectories differ from
    (a)'s of the same run number; the loss runs lost receptions to the rule
    and, at p = 0.5, their vehicles received fewer knowledge messages than
-   (a)'s.
+   (a)'s and moved otherwise than in the loss-free run of the same run
+   number, under (a) and under (d).
 3. shadowing-lossy.toml is shadowing.toml plus its fault rule (the two print
    the same apart from the name and the [[faults]] table).
 """
@@ -164,6 +165,16 @@ def main():
         if p == "0.5" and not received(rid) < received(none[r]):
             fail(f"loss run {r} p = {p}: {received(rid)} knowledge messages received, "
                  f"not fewer than the loss-free run's {received(none[r])}")
+
+    # The loss changes where the vehicles go: at p = 0.5 each loss run's
+    # trajectories differ from its loss-free reference (a)/(d) of the same
+    # run number (equal ones would mean the lost knowledge changed nothing).
+    for sweep, ref_runs in (("shadowing-loss-2-runs-20s", none), ("shadowing-link-loss-2-runs-20s", link)):
+        for rid, r in con.execute("SELECT r.run_id, r.run FROM runs r JOIN params p ON p.run_id = r.run_id "
+                                  "AND p.name = 'faults.0.probability' AND p.value = '0.5' WHERE r.sweep = ?",
+                                  (sweep,)).fetchall():
+            if path(rid) == path(ref_runs[r]):
+                fail(f"{sweep} run {r} p = 0.5: trajectories equal to the loss-free run's")
 
     # 3. the lossy base is the base plus the rule.
     def show(name):
