@@ -1,4 +1,4 @@
-#include "swarmnet/experiment/connectivity/graph-analysis.h"
+#include "swarmnet/control/graph-analysis.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
