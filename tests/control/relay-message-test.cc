@@ -53,6 +53,30 @@ TEST(RelayMessage, RoundTripsRequestAndAck) {
   }
 }
 
+TEST(RelayMessage, RoundTripsEveryReasonBitAndTheirUnion) {
+  // Bits 2 (articulation) and 3 (SNR margin) came with issue #15's further
+  // criteria: each alone and all four together survive Emit and Parse, and
+  // sit in the documented octet (3, the low byte of the big-endian field).
+  for (uint16_t reasons : {kRelayReasonLinkLoss, kRelayReasonDiscovery, kRelayReasonArticulation,
+                           kRelayReasonSnrMargin, kRelayReasonsKnown}) {
+    RelayMessageRepr m = Sample();
+    m.reasons = reasons;
+    std::vector<uint8_t> b(RelayMessageRepr::BufferLen());
+    m.Emit(b);
+    EXPECT_EQ(b[2], 0);
+    EXPECT_EQ(b[3], reasons);
+    auto back = RelayMessageRepr::Parse(b);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->reasons, reasons);
+    EXPECT_EQ(*back, m);
+  }
+  EXPECT_EQ(kRelayReasonsKnown, 15);
+  RelayMessageRepr m = Sample();
+  m.reasons = 16;
+  std::vector<uint8_t> b(RelayMessageRepr::BufferLen());
+  EXPECT_THROW(m.Emit(b), std::invalid_argument);
+}
+
 TEST(RelayMessage, RejectsWhatTheFormatForbids) {
   std::vector<uint8_t> good(28);
   Sample().Emit(good);
@@ -65,10 +89,13 @@ TEST(RelayMessage, RejectsWhatTheFormatForbids) {
     return parse(b);
   };
   EXPECT_EQ(with(0, 2).error(), ParseError::kUnsupported);
-  EXPECT_EQ(with(1, 3).error(), ParseError::kMalformed);  // unknown type
-  EXPECT_EQ(with(3, 4).error(), ParseError::kMalformed);  // unknown reason bit
-  EXPECT_EQ(with(3, 0).error(), ParseError::kMalformed);  // a request without reasons
-  EXPECT_TRUE(with(1, 2).has_value());                    // the same fields as an ack
+  EXPECT_EQ(with(1, 3).error(), ParseError::kMalformed);   // unknown type
+  EXPECT_EQ(with(3, 16).error(), ParseError::kMalformed);  // unknown reason bit (bit 4)
+  EXPECT_EQ(with(2, 1).error(), ParseError::kMalformed);   // bit 8: unknown too
+  EXPECT_TRUE(with(3, 4).has_value());                     // bit 2: articulation
+  EXPECT_TRUE(with(3, 8).has_value());                     // bit 3: SNR margin
+  EXPECT_EQ(with(3, 0).error(), ParseError::kMalformed);   // a request without reasons
+  EXPECT_TRUE(with(1, 2).has_value());                     // the same fields as an ack
   auto zero_seq = good;
   for (size_t i = 8; i < 12; ++i) zero_seq[i] = 0;
   EXPECT_EQ(parse(zero_seq).error(), ParseError::kMalformed);

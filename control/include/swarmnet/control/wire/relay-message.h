@@ -19,7 +19,10 @@
 //   version = 1. type: 1 request (vehicle -> center), 2 ack (center ->
 //   vehicle, echoing the request's vehicle id, sequence and position).
 //   reasons: bit 0 link loss (unicast frames failing), bit 1 route discovery
-//   failing; other bits 0; a request has at least one bit set. sequence:
+//   failing, bit 2 articulation (the vehicle is a cut vertex or a bridge end
+//   of its known neighbourhood's predicted link graph), bit 3 SNR margin (a
+//   flow's predicted link below its margin); other bits 0; a request has at
+//   least one bit set. sequence:
 //   the vehicle's request number, from 1. x, y: the vehicle's position when
 //   it sent the request, in millimetres. sent: the request's send time
 //   (simulated ns, >= 0).
@@ -45,7 +48,10 @@ enum class RelayMessageType : uint8_t { kRequest = 1, kAck = 2 };
 // Reason bits of a request.
 inline constexpr uint16_t kRelayReasonLinkLoss = 1;
 inline constexpr uint16_t kRelayReasonDiscovery = 2;
-inline constexpr uint16_t kRelayReasonsKnown = kRelayReasonLinkLoss | kRelayReasonDiscovery;
+inline constexpr uint16_t kRelayReasonArticulation = 4;
+inline constexpr uint16_t kRelayReasonSnrMargin = 8;
+inline constexpr uint16_t kRelayReasonsKnown =
+    kRelayReasonLinkLoss | kRelayReasonDiscovery | kRelayReasonArticulation | kRelayReasonSnrMargin;
 
 class RelayMessageView {
  public:
