@@ -317,6 +317,12 @@ void SwarmScenario::Validate() const {
       Bad("relays.loss_threshold", "must be in (0, 1]");
     }
     if (relays.discovery_threshold < 1) Bad("relays.discovery_threshold", "must be >= 1");
+    if (relays.criteria.bits == 0 || (relays.criteria.bits & ~RelayCriteria::kAll) != 0) {
+      Bad("relays.criteria",
+          "must name at least one criterion, each of loss, discovery, articulation, snr_margin");
+    }
+    if (!std::isfinite(relays.link_snr_db)) Bad("relays.link_snr_db", "must be a finite number");
+    NonNegative(relays.snr_margin_db, "relays.snr_margin_db");
     Positive(relays.retry_timeout, "relays.retry_timeout");
     AtMostMaxSeconds(relays.retry_timeout, "relays.retry_timeout");
     if (relays.max_retries > 16) Bad("relays.max_retries", "must be 0..16 (the backoff doubles)");

@@ -114,6 +114,7 @@ SwarmSimulation::~SwarmSimulation() = default;
 Simulation& SwarmSimulation::Sim() { return state_->sim; }
 SwarmController& SwarmSimulation::Controller() { return *state_->ctl; }
 ConnectivityMonitor* SwarmSimulation::Connectivity() { return state_->connectivity.get(); }
+RelayService* SwarmSimulation::Relays() { return state_->relays; }
 
 SwarmResult RunSwarmScenario(const SwarmScenario& sc, const SwarmProgress& progress) {
   return SwarmSimulation(sc).Run(progress);
@@ -243,7 +244,12 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   for (uint32_t i = 0; i < n; ++i) vehicles.Add(all[i]);
   ControllerHelper{}.Install(ctl, vehicles);
   ctl.SetServer(all[n], *devices[n]);
-  if (sc.weights.link > 0) {
+  // The relay criteria that judge predicted links (articulation, snr_margin)
+  // use the same predictor as the communication-aware term.
+  const bool relay_predicts = sc.relays.mode == RelayMode::kEvent &&
+                              (sc.relays.criteria.Has(RelayCriterion::kArticulation) ||
+                               sc.relays.criteria.Has(RelayCriterion::kSnrMargin));
+  if (sc.weights.link > 0 || relay_predicts) {
     // The communication-aware term predicts with the channel's own distance
     // law and obstruction model, the PHY's frequency and its noise over the
     // control rate's bandwidth (no shadowing draw: a vehicle cannot know it).
@@ -256,6 +262,8 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
     lp.frequency_hz = devices[0]->Phy().FrequencyHz();
     lp.noise_floor_dbm = WToDbm(devices[0]->Phy().NoiseW(*control_mode));
     st.link_predictor = std::make_unique<PropagationLinkPredictor>(lp);
+  }
+  if (sc.weights.link > 0) {
     ctl.SetLinkPredictor(st.link_predictor.get(), sc.link_pairs == "neighbours");
     std::vector<std::vector<uint32_t>> partners(n);
     for (const FlowSpec& f : sc.flows) {
@@ -279,6 +287,9 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
     rc.slot = Seconds(sc.snapshot);
     rc.loss_threshold = sc.relays.loss_threshold;
     rc.discovery_threshold = sc.relays.discovery_threshold;
+    rc.criteria = sc.relays.criteria;
+    rc.link_snr_db = sc.relays.link_snr_db;
+    rc.snr_margin_db = sc.relays.snr_margin_db;
     rc.retry_timeout = Seconds(sc.relays.retry_timeout);
     rc.max_retries = sc.relays.max_retries;
     rc.renew_interval = Seconds(sc.relays.renew_interval);
@@ -287,6 +298,8 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
         *(st.relays = &sim.Make<RelayService>(sim, ctl, rc, MakePlanner(sc.relays.planner)));
     for (uint32_t i = 0; i < n; ++i) rs.AddVehicle(i, all[i], *mobility[i], *devices[i]);
     rs.SetCenter(all[n], sc.server);
+    rs.SetLinkPredictor(st.link_predictor.get());
+    for (const FlowSpec& f : sc.flows) rs.AddFlow(f.src, f.dst);
     for (uint32_t k = 0; k < avs; ++k) {
       rs.AddRelay(all[n + 1 + k], *st.relay_mobility[k], *devices[n + 1 + k]);
     }

@@ -1,8 +1,11 @@
 #include "swarmnet/swarm/relay-service.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
+#include "swarmnet/control/knowledge.h"
+#include "swarmnet/control/relay-criteria.h"
 #include "swarmnet/control/wire/relay-message.h"
 #include "swarmnet/core/net-device.h"
 #include "swarmnet/core/node.h"
@@ -14,6 +17,13 @@
 #include "swarmnet/swarm/swarm-controller.h"
 
 namespace swarmnet {
+
+// A criterion's bit is its reason bit on the wire.
+static_assert(RelayCriterionBit(RelayCriterion::kLoss) == wire::kRelayReasonLinkLoss);
+static_assert(RelayCriterionBit(RelayCriterion::kDiscovery) == wire::kRelayReasonDiscovery);
+static_assert(RelayCriterionBit(RelayCriterion::kArticulation) == wire::kRelayReasonArticulation);
+static_assert(RelayCriterionBit(RelayCriterion::kSnrMargin) == wire::kRelayReasonSnrMargin);
+static_assert(RelayCriteria::kAll == wire::kRelayReasonsKnown);
 
 struct RelayService::Vehicle {
   uint32_t id = 0;
@@ -30,6 +40,7 @@ struct RelayService::Vehicle {
   uint16_t reasons = 0;  // of the current request
   Time last_ack = Time::Min();
   EventId retry;
+  std::vector<uint32_t> partners;  // the other ends of its flows (ascending, once each)
 };
 
 struct RelayService::Relay {
@@ -78,6 +89,19 @@ void RelayService::AddVehicle(uint32_t id, Node& node, const ControlledMobility&
   });
   vehicles_.push_back(std::move(v));
   last_request_.push_back(Time::Min());
+  last_request_position_.push_back({});
+}
+
+void RelayService::AddFlow(uint32_t src, uint32_t dst) {
+  if (src >= vehicles_.size() || dst >= vehicles_.size() || src == dst) {
+    throw std::invalid_argument("RelayService: flow " + std::to_string(src) + "->" +
+                                std::to_string(dst) + " needs two distinct added vehicles");
+  }
+  for (auto [a, b] : {std::pair(src, dst), std::pair(dst, src)}) {
+    std::vector<uint32_t>& p = vehicles_[a]->partners;
+    const auto at = std::lower_bound(p.begin(), p.end(), b);
+    if (at == p.end() || *at != b) p.insert(at, b);
+  }
 }
 
 void RelayService::SetCenter(Node& node, Vec2 position) {
@@ -107,6 +131,12 @@ bool RelayService::Deployed(size_t i) const { return relays_.at(i).deployed; }
 
 void RelayService::Start() {
   if (center_socket_ == nullptr) throw std::logic_error("RelayService: no center");
+  if (predictor_ == nullptr && (config_.criteria.Has(RelayCriterion::kArticulation) ||
+                                config_.criteria.Has(RelayCriterion::kSnrMargin))) {
+    throw std::logic_error(
+        "RelayService: the articulation and snr_margin criteria need a link "
+        "predictor (SetLinkPredictor)");
+  }
   if (config_.mode == RelayMode::kAlways) Place();
   sim_.Schedule(config_.slot, [this] { Tick(); });
 }
@@ -140,12 +170,16 @@ void RelayService::Evaluate(Vehicle& v) {
     v.pending = false;
     return;
   }
+  const RelayCriteria& c = config_.criteria;
   uint16_t reasons = 0;
-  if (failed > 0 &&
+  if (c.Has(RelayCriterion::kLoss) && failed > 0 &&
       static_cast<double>(failed) >= config_.loss_threshold * static_cast<double>(acked + failed)) {
     reasons |= wire::kRelayReasonLinkLoss;
   }
-  if (discoveries >= config_.discovery_threshold) reasons |= wire::kRelayReasonDiscovery;
+  if (c.Has(RelayCriterion::kDiscovery) && discoveries >= config_.discovery_threshold) {
+    reasons |= wire::kRelayReasonDiscovery;
+  }
+  reasons |= KnowledgeReasons(v);
   const Time now = sim_.Now();
   if (reasons == 0) {
     if (v.pending) {
@@ -164,6 +198,51 @@ void RelayService::Evaluate(Vehicle& v) {
   v.pending = true;
   v.reasons = reasons;  // the reason bits travel with the request (and its retransmissions)
   SendRequest(v, false);
+}
+
+// The criteria judged from what the vehicle knows: its own position (its
+// mobility: a vehicle knows where it is), the vehicles and obstacles in its
+// knowledge base (sensed this slot, or received under Algorithm 2; expired
+// items are gone), links predicted by the predictor.
+uint16_t RelayService::KnowledgeReasons(const Vehicle& v) const {
+  const RelayCriteria& c = config_.criteria;
+  const bool articulation = c.Has(RelayCriterion::kArticulation);
+  const bool margin = c.Has(RelayCriterion::kSnrMargin) && !v.partners.empty();
+  if (!articulation && !margin) return 0;
+  const Time now = sim_.Now();
+  const KnowledgeBase& kb = controller_.Knowledge(v.id);
+  const ObstacleSet& world_obstacles = controller_.GetWorld().Obstacles();
+  std::vector<const Obstacle*> obstacles;
+  std::vector<Vec2> neighbours;
+  for (const KnowledgeItem& it : kb.Items()) {
+    if (it.kind == KnowledgeKind::kObstacle) {
+      if (it.subject < static_cast<uint32_t>(world_obstacles.size())) {
+        obstacles.push_back(&world_obstacles[static_cast<int>(it.subject)]);
+      }
+    } else if (it.kind == KnowledgeKind::kVehicle && it.subject != v.id) {
+      neighbours.push_back(it.position);
+    }
+  }
+  const Vec2 self = v.mobility->Position(now);
+  uint16_t reasons = 0;
+  if (articulation &&
+      IsCutOfKnownNeighbourhood(self, neighbours, obstacles, *predictor_, config_.link_snr_db)) {
+    reasons |= wire::kRelayReasonArticulation;
+  }
+  if (margin) {
+    // The link to each flow partner it knows the position of (one it knows
+    // nothing of, or no longer, cannot be judged and is skipped).
+    for (uint32_t q : v.partners) {
+      const KnowledgeItem* it = kb.Find(KnowledgeKind::kVehicle, q);
+      if (it == nullptr) continue;
+      if (PredictedLinkMarginDb(self, it->position, obstacles, *predictor_, config_.link_snr_db) <
+          config_.snr_margin_db) {
+        reasons |= wire::kRelayReasonSnrMargin;
+        break;
+      }
+    }
+  }
+  return reasons;
 }
 
 void RelayService::SendRequest(Vehicle& v, bool retransmission) {
@@ -205,6 +284,7 @@ void RelayService::OnCenterMessage(const uint8_t* data, size_t len) {
   if (!m || m->type != wire::RelayMessageType::kRequest || m->vehicle >= vehicles_.size()) return;
   ++counters_.requests_received;
   last_request_[m->vehicle] = sim_.Now();
+  last_request_position_[m->vehicle] = m->position;
   wire::RelayMessageRepr ack = *m;
   ack.type = wire::RelayMessageType::kAck;
   Packet p = sim_.NewPacket(ack.BufferLen());
@@ -233,14 +313,28 @@ void RelayService::Place() {
   }
   std::vector<Vec2> targets;
   if (needed) {
+    std::vector<uint32_t> ids;
     std::vector<Vec2> ground;
     for (const auto& v : vehicles_) {
-      if (controller_.Alive(v->id)) ground.push_back(v->mobility->Position(now));
+      if (config_.mode == RelayMode::kEvent) {
+        // What reached the center: the vehicles that asked within hold_time,
+        // where their last request said they were (alive or not: the center
+        // cannot tell).
+        const Time t = last_request_[v->id];
+        if (t == Time::Min() || now - t >= config_.hold_time) continue;
+        ids.push_back(v->id);
+        ground.push_back(last_request_position_[v->id]);
+      } else if (controller_.Alive(v->id)) {
+        // always: nobody asks; the center is assumed to track the swarm.
+        ids.push_back(v->id);
+        ground.push_back(v->mobility->Position(now));
+      }
     }
     RelayPlanConfig pc = config_.plan;
     pc.max_relays = relays_.size();
     RelayPlan plan = planner_->Plan(ground, center_, pc);
     if (!plan.Complete()) ++counters_.plans_short;
+    planned(ids, ground, plan);
     targets = std::move(plan.relays);
   }
   for (size_t i = 0; i < relays_.size(); ++i) {

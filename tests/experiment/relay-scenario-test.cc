@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "swarmnet/experiment/swarm-scenario.h"
 #include "swarmnet/experiment/swarm-simulation.h"
+#include "swarmnet/swarm/swarm-controller.h"
 
 namespace swarmnet {
 namespace {
@@ -159,6 +162,121 @@ TEST(RelayScenario, AnnealingUsesFewerAvsThanChainCoverAndRepeats) {
   }
 }
 
+// Each criterion alone (relays.criteria) sends requests in Fig. 3 and gets
+// AVs dispatched: with one criterion selected, every request carries only
+// its bit, so a request sent is that criterion firing.
+SwarmScenario Fig3With(RelayCriterion c) {
+  SwarmScenario sc = Fig3(RelayMode::kEvent);
+  sc.relays.criteria.bits = RelayCriteria::Bit(c);
+  return sc;
+}
+
+void ExpectRequestsAndDispatch(const SwarmResult& r) {
+  const uint32_t n = 4;
+  EXPECT_GT(Stat(r, n, "relay", "relay_requests_sent"), 0);
+  EXPECT_GT(Stat(r, n, "relay", "relay_requests_received"), 0);
+  EXPECT_GE(Stat(r, n, "relay", "relay_dispatches"), 1);
+  EXPECT_GE(Count(r, "dispatch"), 1u);
+}
+
+TEST(RelayScenario, LossCriterionAloneRequestsAndDispatches) {
+  ExpectRequestsAndDispatch(RunSwarmScenario(Fig3With(RelayCriterion::kLoss)));
+}
+
+TEST(RelayScenario, DiscoveryCriterionAloneRequestsAndDispatches) {
+  ExpectRequestsAndDispatch(RunSwarmScenario(Fig3With(RelayCriterion::kDiscovery)));
+}
+
+TEST(RelayScenario, ArticulationCriterionAloneRequestsAndDispatches) {
+  ExpectRequestsAndDispatch(RunSwarmScenario(Fig3With(RelayCriterion::kArticulation)));
+}
+
+// snr_margin judges a flow's partner from its known position. Under
+// Algorithm 1 a Fig. 3 vehicle knows only what it senses (R_d = 3 m), so it
+// needs Algorithm 2's in-band exchange to know its partner at all.
+TEST(RelayScenario, SnrMarginCriterionAloneRequestsAndDispatches) {
+  SwarmScenario sc = Fig3With(RelayCriterion::kSnrMargin);
+  sc.algorithm = 2;
+  sc.exchange = ExchangeMode::kInband;
+  ExpectRequestsAndDispatch(RunSwarmScenario(sc));
+}
+
+// The default is the first two criteria. A link threshold no predicted
+// link reaches leaves articulation silent: with no predicted link there is
+// nothing to cut.
+TEST(RelayScenario, CriteriaThresholdsDecide) {
+  EXPECT_EQ(SwarmScenario{}.relays.criteria.bits, RelayCriteria::kDefault);
+  SwarmScenario sc = Fig3With(RelayCriterion::kArticulation);
+  sc.relays.link_snr_db = 500;
+  const SwarmResult silent = RunSwarmScenario(sc);
+  EXPECT_EQ(Stat(silent, 4, "relay", "relay_requests_sent"), 0);
+  EXPECT_EQ(Count(silent, "dispatch"), 0u);
+}
+
+// In event mode the center plans from what reached it: the position the
+// vehicles' last received requests carried, not where they are now.
+TEST(RelayScenario, EventPlansFromRequestCarriedPositions) {
+  const SwarmScenario sc = Fig3(RelayMode::kEvent);
+  SwarmSimulation sim(sc);
+  ASSERT_NE(sim.Relays(), nullptr);
+  struct Placement {
+    double t_s;
+    std::vector<uint32_t> ids;
+    std::vector<Vec2> planned, truth;
+  };
+  std::vector<Placement> placements;
+  sim.Relays()->planned.Connect(
+      [&](const std::vector<uint32_t>& ids, const std::vector<Vec2>& ground, const RelayPlan&) {
+        Placement p{sim.Sim().Now().Seconds(), ids, ground, {}};
+        for (uint32_t v : ids) {
+          p.truth.push_back(sim.Controller().GetWorld().VehiclePosition(v, sim.Sim().Now()));
+        }
+        placements.push_back(std::move(p));
+      });
+  const SwarmResult r = sim.Run();
+  ASSERT_FALSE(placements.empty());
+  size_t differs = 0, checked = 0;
+  for (const Placement& p : placements) {
+    ASSERT_EQ(p.ids.size(), p.planned.size());
+    for (size_t i = 0; i < p.ids.size(); ++i) {
+      // Some copy this vehicle sent before carried it (to the millimetre of
+      // the wire format). It may be older than hold_time: hold_time counts
+      // from the arrival, and DSR may have buffered the copy for a while.
+      const bool carried =
+          std::any_of(r.relay_events.begin(), r.relay_events.end(), [&](const RelayEvent& e) {
+            return e.kind == "request" && e.node == p.ids[i] && e.t_s <= p.t_s &&
+                   std::abs(e.x - p.planned[i].x) < 1e-3 && std::abs(e.y - p.planned[i].y) < 1e-3;
+          });
+      EXPECT_TRUE(carried) << "vehicle " << p.ids[i] << " at t = " << p.t_s << ": planned at "
+                           << p.planned[i].x << ", " << p.planned[i].y;
+      ++checked;
+      if (Distance(p.planned[i], p.truth[i]) > 0.05) ++differs;
+    }
+  }
+  EXPECT_GT(checked, 0u);
+  // The vehicles move on after they ask: the plan follows the request, not
+  // the truth.
+  EXPECT_GT(differs, 0u);
+}
+
+// always mode: nobody asks, the center tracks every living vehicle.
+TEST(RelayScenario, AlwaysPlansFromTheTruePositions) {
+  const SwarmScenario sc = Fig3(RelayMode::kAlways);
+  SwarmSimulation sim(sc);
+  size_t placements = 0;
+  sim.Relays()->planned.Connect(
+      [&](const std::vector<uint32_t>& ids, const std::vector<Vec2>& ground, const RelayPlan&) {
+        ++placements;
+        for (size_t i = 0; i < ids.size(); ++i) {
+          const Vec2 truth = sim.Controller().GetWorld().VehiclePosition(ids[i], sim.Sim().Now());
+          EXPECT_EQ(ground[i].x, truth.x);
+          EXPECT_EQ(ground[i].y, truth.y);
+        }
+      });
+  sim.Run();
+  EXPECT_GT(placements, 0u);
+}
+
 TEST(RelayScenario, ValidateNamesTheKey) {
   SwarmScenario s = Fig3(RelayMode::kEvent);
   s.relays.altitude = 0;
@@ -184,6 +302,21 @@ TEST(RelayScenario, ValidateNamesTheKey) {
         }
       },
       std::invalid_argument);
+  s = Fig3(RelayMode::kEvent);
+  s.relays.criteria.bits = 0;
+  EXPECT_THROW(
+      {
+        try {
+          s.Validate();
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("relays.criteria"), std::string::npos);
+          throw;
+        }
+      },
+      std::invalid_argument);
+  s = Fig3(RelayMode::kEvent);
+  s.relays.snr_margin_db = -1;
+  EXPECT_THROW(s.Validate(), std::invalid_argument);
   s = Fig3(RelayMode::kEvent);
   s.relays.count = 0;
   EXPECT_THROW(s.Validate(), std::invalid_argument);

@@ -34,7 +34,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using Ref = std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*,
                          std::string*, Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*,
                          ExchangeMode*, WifiStandard*, FaultKind*, InterferenceModel*,
-                         CaptureModel*, StepMethod*, RelayMode*, RelayPlannerKind*>;
+                         CaptureModel*, StepMethod*, RelayMode*, RelayPlannerKind*, RelayCriteria*>;
 
 // Allowed interval of a number (closed unless *_open).
 struct Range {
@@ -268,6 +268,16 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
        SN_REF(S, s.relays.discovery_threshold),
        {1, 1e6},
        "event: request when DSR originated this many Route Requests in a slot"},
+      {"relays.criteria", SN_REF(S, s.relays.criteria), kAny,
+       "event: the criteria a vehicle requests on (each sets its reason bit): loss, discovery, "
+       "articulation (it is a cut vertex or bridge end of its known neighbourhood's predicted "
+       "link graph), snr_margin (a flow it sources or sinks has a predicted link to its partner "
+       "below relays.snr_margin_db)"},
+      {"relays.link_snr_db", SN_REF(S, s.relays.link_snr_db), kAny,
+       "event, articulation and snr_margin: a predicted link needs this SNR both ways [dB]"},
+      {"relays.snr_margin_db", SN_REF(S, s.relays.snr_margin_db), kNonNegative,
+       "event, snr_margin: request when a flow's predicted link is less than this above "
+       "relays.link_snr_db [dB]"},
       {"relays.retry_timeout", SN_REF(S, s.relays.retry_timeout), kSecondsPositive,
        "event: first retransmission of an unacked request [s]; doubles each time"},
       {"relays.max_retries",
@@ -460,6 +470,13 @@ bool InRange(double v, const Range& r) {
   return true;
 }
 
+std::string CriterionChoices() {
+  std::string names;
+  for (const std::string& c : EnumChoices<RelayCriterion>())
+    names += (names.empty() ? "" : "|") + c;
+  return names;
+}
+
 // What a key takes, for messages and docs.
 template <class T>
 std::string Allowed(const Field<T>& f) {
@@ -486,6 +503,8 @@ std::string Allowed(const Field<T>& f) {
           return "an array of [x, y] points";
         } else if constexpr (std::is_same_v<V, std::vector<uint32_t>>) {
           return "an array of integers >= 0";
+        } else if constexpr (std::is_same_v<V, RelayCriteria>) {
+          return "a non-empty array of distinct names from \"" + CriterionChoices() + "\"";
         } else {
           Range r = f.range;
           r.lo = std::max(r.lo, static_cast<double>(std::numeric_limits<V>::min()));
@@ -587,6 +606,34 @@ void SetField(T& target, const Field<T>& f, const toml::node& n, const Source& s
             out.push_back(static_cast<uint32_t>(v->get()));
           }
           *p = std::move(out);
+        } else if constexpr (std::is_same_v<V, RelayCriteria>) {
+          // An array of names; one bare name is a list of one (--set
+          // relays.criteria=articulation).
+          const toml::array* a = n.as_array();
+          toml::array one;
+          if (a == nullptr && n.is_string()) {
+            one.push_back(n.as_string()->get());
+            a = &one;
+          }
+          if (a == nullptr || a->empty()) wrong(Allowed(f));
+          uint16_t bits = 0;
+          for (size_t i = 0; i < a->size(); ++i) {
+            const auto* name = a->get(i)->as_string();
+            const auto c = name == nullptr ? std::nullopt : ParseEnum<RelayCriterion>(name->get());
+            const std::string where = key + "[" + std::to_string(i) + "]";
+            if (!c) {
+              Fail(src, a == &one ? &n : a->get(i), where,
+                   (name == nullptr ? std::string("not a string")
+                                    : "\"" + name->get() + "\" is not a criterion") +
+                       "; allowed: one of \"" + CriterionChoices() + "\"");
+            }
+            if ((bits & RelayCriteria::Bit(*c)) != 0) {
+              Fail(src, a == &one ? &n : a->get(i), where,
+                   "\"" + name->get() + "\" is given twice; allowed: each criterion once");
+            }
+            bits |= RelayCriteria::Bit(*c);
+          }
+          p->bits = bits;
         } else {
           const auto* i = n.as_integer();
           if (i == nullptr) wrong(Allowed(f));
@@ -755,6 +802,17 @@ bool Printed(const SwarmScenario& s, std::string_view key) {
   if (s.swarm.vehicles == 0) return key.rfind("swarm.", 0) != 0;
   return !IsGenerated(key);
 }
+// The request criteria's keys (issue #15) came after [relays] was printed
+// whole: at their defaults ToToml leaves them out, so a relay scenario
+// written before them prints and digests as it did. (EffectiveParams, the
+// params rows, lists them like every key.)
+bool LeftOutOfToml(const SwarmScenario& s, std::string_view key) {
+  const RelaySpec d{};
+  if (key == "relays.criteria") return s.relays.criteria == d.criteria;
+  if (key == "relays.link_snr_db") return s.relays.link_snr_db == d.link_snr_db;
+  if (key == "relays.snr_margin_db") return s.relays.snr_margin_db == d.snr_margin_db;
+  return false;
+}
 [[noreturn]] void FailGenerated(const std::string& where, const std::string& key) {
   throw ScenarioError(where + ": " + key +
                       ": is generated when swarm.vehicles > 0 (docs/models/swarm-scenario.md); "
@@ -842,6 +900,15 @@ std::string FormatRef(const Ref& ref, bool toml) {
           std::string out = "[";
           for (size_t i = 0; i < p->size(); ++i) out += (i ? ", " : "") + std::to_string((*p)[i]);
           return out + "]";
+        } else if constexpr (std::is_same_v<V, RelayCriteria>) {
+          // In the name table's order (the reason bits' order).
+          std::string out;
+          for (const auto& e : EnumNames<RelayCriterion>::kTable) {
+            if (!p->Has(e.value)) continue;
+            const std::string name(e.name);
+            out += (out.empty() ? "" : (toml ? ", " : ",")) + (toml ? Quote(name) : name);
+          }
+          return toml ? "[" + out + "]" : out;
         } else {
           return std::to_string(
               static_cast<std::conditional_t<std::is_signed_v<V>, int64_t, uint64_t>>(*p));
@@ -1139,6 +1206,7 @@ std::string ToToml(const SwarmScenario& scenario) {
     // [[faults]], absent when empty): a scenario without relays prints, and
     // digests (ContentDigest, the runs' keys), exactly as before relays existed.
     if (key.rfind("relays.", 0) == 0 && s.relays == RelaySpec{}) continue;
+    if (LeftOutOfToml(s, key)) continue;
     const size_t dot = key.rfind('.');
     const std::string section = dot == std::string::npos ? "" : key.substr(0, dot);
     const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);

@@ -126,7 +126,11 @@ struct RelaySpec {
   uint16_t port = 5100;              // UDP port of requests and acks
   double loss_threshold = 0.3;       // failed share of unicast frames in a slot
   uint32_t discovery_threshold = 3;  // Route Requests originated in a slot
-  double retry_timeout = 0.5;        // s, first retransmission of a request; doubles
+  // event: which criteria a vehicle requests on (default: loss, discovery)
+  RelayCriteria criteria{};
+  double link_snr_db = 10;     // dB, a predicted link (articulation, snr_margin) needs this
+  double snr_margin_db = 3;    // dB, snr_margin: a flow's link is failing below this margin
+  double retry_timeout = 0.5;  // s, first retransmission of a request; doubles
   uint32_t max_retries = 4;
   double renew_interval = 5;  // s, renewal while the criterion holds after an ack
   double hold_time = 10;      // s, AVs stay while a request is younger than this

@@ -126,6 +126,9 @@ class SwarmSimulation {
   // The link-graph monitor (connectivity.enabled), null otherwise: connect
   // to its `measured` trace for each snapshot's graph.
   ConnectivityMonitor* Connectivity();
+  // The aerial relays and command center (relays.mode != none), null
+  // otherwise: connect to its `planned` trace for each placement's input.
+  RelayService* Relays();
   // Runs to the end (time limit or mission over) and collects. Once.
   SwarmResult Run(const SwarmProgress& progress = {});
 

@@ -3,10 +3,15 @@
 //
 // The service runs on the simulation clock, one tick per control slot:
 //
-// - Ground vehicles (event mode): each evaluates a local criterion over the
-//   last slot from what its own stack saw -- the unicast frames its device
-//   finished (NetDevice::tx_status: acked or failed after the retry limit)
-//   and the Route Requests its DSR originated. When it holds, the vehicle
+// - Ground vehicles (event mode): each evaluates the selected local criteria
+//   (RelayCriterion) over the last slot from what its own stack saw -- the
+//   unicast frames its device finished (NetDevice::tx_status: acked or
+//   failed after the retry limit), the Route Requests its DSR originated --
+//   and from what it knows (its knowledge base: the positions and obstacles
+//   it sensed or received, judged by a LinkQualityPredictor): whether it is
+//   a cut vertex or bridge end of its known neighbourhood's predicted link
+//   graph, whether a flow it sources or sinks has a predicted link below its
+//   SNR margin (relay-criteria.h). When one holds, the vehicle
 //   sends a distress request (wire/relay-message.h) over UDP, routed by
 //   DSR, to the center; it retransmits with exponential backoff until the
 //   center's ack arrives, the criterion clears or max_retries is spent (the
@@ -16,9 +21,11 @@
 //   vehicle. In event mode AVs are placed (RelayPlanner) and dispatched only
 //   while some request is younger than hold_time, and recalled to the
 //   center when none is; in always mode they are placed from the start.
-//   Placement uses the ground vehicles' positions, which the center is
-//   assumed to track (see the page: the network decides *whether* relays fly,
-//   not where the vehicles are).
+//   In event mode the center places from what reached it: the position each
+//   request carries, for the vehicles whose last request is younger than
+//   hold_time (their true positions are not used). In always mode nobody
+//   asks, so the center is assumed to track the vehicles (their true
+//   positions); see the page.
 // - AVs: nodes with a ControlledMobility (fly straight to the target at
 //   max_speed, hover there), starting at the center. Their radio and DSR are
 //   the builder's (SwarmSimulation); this class only moves them.
@@ -36,8 +43,10 @@
 #include "swarmnet/core/event-id.h"
 #include "swarmnet/core/geometry/vec2.h"
 #include "swarmnet/core/ipv4-address.h"
+#include "swarmnet/core/link-quality-predictor.h"
 #include "swarmnet/core/simulation.h"
 #include "swarmnet/core/time.h"
+#include "swarmnet/core/traced-callback.h"
 
 namespace swarmnet {
 
@@ -54,6 +63,35 @@ struct EnumNames<RelayMode> {
       {{RelayMode::kNone, "none"}, {RelayMode::kAlways, "always"}, {RelayMode::kEvent, "event"}}};
 };
 
+// The request criteria; criterion c sets reason bit 1 << c of the request
+// (wire/relay-message.h: kRelayReasonLinkLoss .. kRelayReasonSnrMargin).
+enum class RelayCriterion : uint8_t { kLoss, kDiscovery, kArticulation, kSnrMargin };
+template <>
+struct EnumNames<RelayCriterion> {
+  static constexpr std::array<EnumName<RelayCriterion>, 4> kTable{
+      {{RelayCriterion::kLoss, "loss"},
+       {RelayCriterion::kDiscovery, "discovery"},
+       {RelayCriterion::kArticulation, "articulation"},
+       {RelayCriterion::kSnrMargin, "snr_margin"}}};
+};
+
+// A set of criteria, as the reason bits they set. The default is the two
+// criteria swarmnet had first (loss, discovery), so scenarios written before
+// the others existed run as they did.
+constexpr uint16_t RelayCriterionBit(RelayCriterion c) {
+  return static_cast<uint16_t>(1u << static_cast<unsigned>(c));
+}
+struct RelayCriteria {
+  static constexpr uint16_t Bit(RelayCriterion c) { return RelayCriterionBit(c); }
+  static constexpr uint16_t kDefault =
+      RelayCriterionBit(RelayCriterion::kLoss) | RelayCriterionBit(RelayCriterion::kDiscovery);
+  static constexpr uint16_t kAll = kDefault | RelayCriterionBit(RelayCriterion::kArticulation) |
+                                   RelayCriterionBit(RelayCriterion::kSnrMargin);
+  uint16_t bits = kDefault;
+  constexpr bool Has(RelayCriterion c) const { return (bits & Bit(c)) != 0; }
+  friend bool operator==(const RelayCriteria&, const RelayCriteria&) = default;
+};
+
 struct RelayServiceConfig {
   RelayMode mode = RelayMode::kEvent;  // kNone is not built
   RelayPlanConfig plan{};
@@ -65,6 +103,12 @@ struct RelayServiceConfig {
   // originated >= discovery_threshold Route Requests.
   double loss_threshold = 0.3;
   uint32_t discovery_threshold = 3;
+  RelayCriteria criteria{};
+  // Articulation and SNR margin (relay-criteria.h): a predicted link needs
+  // link_snr_db both ways; a flow's link is failing when its predicted
+  // margin above link_snr_db is below snr_margin_db.
+  double link_snr_db = 10;
+  double snr_margin_db = 3;
   Time retry_timeout = MilliSeconds(500);  // first retransmission; doubles each time
   uint32_t max_retries = 4;
   Time renew_interval = Seconds(5);
@@ -94,8 +138,21 @@ class RelayService : public SimObject {
   // (NetDevice::SetLinkUp(false)): it is switched on when the AV is
   // dispatched and off again when a recalled AV is back at the center.
   void AddRelay(Node& node, ControlledMobility& mobility, NetDevice& device);
+  // The predictor the articulation and SNR-margin criteria judge links with
+  // (not owned; must outlive the service). Required when config.criteria
+  // has either; Start() throws otherwise.
+  void SetLinkPredictor(const LinkQualityPredictor* predictor) { predictor_ = predictor; }
+  // A flow between vehicles `src` and `dst`: each end knows its partner
+  // (the SNR-margin criterion). Vehicles must have been added.
+  void AddFlow(uint32_t src, uint32_t dst);
   // First tick at one slot, then every slot.
   void Start();
+
+  // Fired at every placement: the vehicles the center planned for (ids,
+  // ascending), the ground positions it gave the planner (one per id: in
+  // event mode the position the vehicle's last received request carried),
+  // and the plan.
+  TracedCallback<const std::vector<uint32_t>&, const std::vector<Vec2>&, const RelayPlan&> planned;
 
   const std::vector<RelayEvent>& Events() const { return events_; }
   size_t RelayCount() const;
@@ -133,6 +190,7 @@ class RelayService : public SimObject {
   struct Relay;
   void Tick();
   void Evaluate(Vehicle& v);
+  uint16_t KnowledgeReasons(const Vehicle& v) const;
   void SendRequest(Vehicle& v, bool retransmission);
   void OnRetryTimer(Vehicle& v);
   void OnCenterMessage(const uint8_t* data, size_t len);
@@ -148,7 +206,11 @@ class RelayService : public SimObject {
   UdpSocket* center_socket_ = nullptr;
   Vec2 center_{};
   Ipv4Address center_address_{};
-  std::vector<Time> last_request_;  // per vehicle, at the center; negative: never
+  const LinkQualityPredictor* predictor_ = nullptr;
+  // Per vehicle, at the center: when its last request arrived (Time::Min():
+  // never) and the position that request carried.
+  std::vector<Time> last_request_;
+  std::vector<Vec2> last_request_position_;
   std::vector<RelayEvent> events_;
   Counters counters_;
 };
