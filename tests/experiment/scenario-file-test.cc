@@ -136,6 +136,45 @@ TEST(ScenarioFile, RelaysRoundTripAndStayOutOfTheTomlWhenDefault) {
   EXPECT_THROW(ApplySet(set, "relays.r_ground=-1"), ScenarioError);
 }
 
+// The request criteria's keys (issue #15): at their defaults a relay
+// scenario prints as it did before they existed; set, they round-trip
+// through ToToml, --set (array, one name, the params rows' comma form).
+TEST(ScenarioFile, RelayCriteriaRoundTripAndStayOutOfTheTomlWhenDefault) {
+  SwarmScenario s = PaperScenario(3);
+  s.relays.mode = RelayMode::kEvent;
+  std::string toml = ToToml(s);
+  for (const char* key : {"criteria", "link_snr_db", "snr_margin_db"}) {
+    EXPECT_EQ(toml.find(key), std::string::npos) << key;
+  }
+  s.relays.criteria.bits =
+      RelayCriteria::Bit(RelayCriterion::kSnrMargin) | RelayCriteria::Bit(RelayCriterion::kLoss);
+  s.relays.link_snr_db = 12.5;
+  s.relays.snr_margin_db = 0;
+  toml = ToToml(s);
+  EXPECT_NE(toml.find("criteria = [\"loss\", \"snr_margin\"]"), std::string::npos) << toml;
+  EXPECT_NE(toml.find("link_snr_db = 12.5"), std::string::npos) << toml;
+  const SwarmScenario back = ParseScenario(toml, "dump.toml");
+  EXPECT_EQ(back.relays, s.relays);
+  EXPECT_EQ(EffectiveParams(back), EffectiveParams(s));
+  std::string plain;
+  for (const auto& [k, v] : EffectiveParams(s)) {
+    if (k == "relays.criteria") plain = v;
+  }
+  EXPECT_EQ(plain, "loss,snr_margin");
+  SwarmScenario set = PaperScenario(3);
+  ApplySet(set, "relays.criteria=" + plain);
+  EXPECT_EQ(set.relays.criteria, s.relays.criteria);
+  ApplySet(set, "relays.criteria=articulation");
+  EXPECT_EQ(set.relays.criteria.bits, RelayCriteria::Bit(RelayCriterion::kArticulation));
+  ApplySet(set, R"(relays.criteria=["discovery", "articulation"])");
+  EXPECT_EQ(set.relays.criteria.bits, RelayCriteria::Bit(RelayCriterion::kDiscovery) |
+                                          RelayCriteria::Bit(RelayCriterion::kArticulation));
+  EXPECT_THROW(ApplySet(set, "relays.criteria=[]"), ScenarioError);
+  EXPECT_THROW(ApplySet(set, "relays.criteria=loss,,discovery"), ScenarioError);
+  EXPECT_THROW(ApplySet(set, R"(relays.criteria=["loss", "loss"])"), ScenarioError);
+  EXPECT_THROW(ApplySet(set, "relays.criteria=bridge"), ScenarioError);
+}
+
 TEST(ScenarioFile, EffectiveParamsListsEveryDocumentedKey) {
   SwarmScenario s = PaperScenario(5);
   s.faults.push_back({});  // the built-ins have no [[faults]]; one lists its keys

@@ -504,7 +504,8 @@ std::string Allowed(const Field<T>& f) {
         } else if constexpr (std::is_same_v<V, std::vector<uint32_t>>) {
           return "an array of integers >= 0";
         } else if constexpr (std::is_same_v<V, RelayCriteria>) {
-          return "a non-empty array of distinct names from \"" + CriterionChoices() + "\"";
+          return "a non-empty array of distinct names from \"" + CriterionChoices() +
+                 "\" (or one string of them, comma-separated)";
         } else {
           Range r = f.range;
           r.lo = std::max(r.lo, static_cast<double>(std::numeric_limits<V>::min()));
@@ -607,12 +608,14 @@ void SetField(T& target, const Field<T>& f, const toml::node& n, const Source& s
           }
           *p = std::move(out);
         } else if constexpr (std::is_same_v<V, RelayCriteria>) {
-          // An array of names; one bare name is a list of one (--set
-          // relays.criteria=articulation).
+          // An array of names; a string is a comma-separated list of them
+          // (--set relays.criteria=articulation, or the params rows' form
+          // loss,discovery read back).
           const toml::array* a = n.as_array();
           toml::array one;
           if (a == nullptr && n.is_string()) {
-            one.push_back(n.as_string()->get());
+            std::stringstream ss(n.as_string()->get());
+            for (std::string name; std::getline(ss, name, ',');) one.push_back(name);
             a = &one;
           }
           if (a == nullptr || a->empty()) wrong(Allowed(f));
