@@ -15,11 +15,17 @@ void Require(bool ok, const char* what) {
 PotentialField::PotentialField(PotentialWeights weights, PotentialTerms terms)
     : weights_(weights), terms_(terms) {
   Require(weights.goal >= 0 && weights.neighbour >= 0 && weights.obstacle >= 0 &&
-              weights.threat >= 0 && weights.link >= 0 && std::isfinite(weights.link),
+              weights.threat >= 0 && weights.link >= 0 && std::isfinite(weights.link) &&
+              weights.connectivity >= 0 && std::isfinite(weights.connectivity),
           "PotentialWeights: every lambda must be >= 0");
   Require(std::isfinite(terms.link.threshold_db) && std::isfinite(terms.link.margin_db) &&
               terms.link.margin_db >= 0,
           "LinkTerm: need a finite threshold_db and a finite margin_db >= 0");
+  const ConnectivityTerm& c = terms.connectivity;
+  Require(std::isfinite(c.threshold_db) && std::isfinite(c.width_db) && c.width_db > 0 &&
+              std::isfinite(c.lambda2_min) && c.lambda2_min > 0 && c.max_neighbours >= 1,
+          "ConnectivityTerm: need a finite threshold_db, width_db > 0, lambda2_min > 0 and "
+          "max_neighbours >= 1");
   const NeighbourTerm& n = terms.neighbour;
   Require(n.alpha > 0 && n.d0 > 0 && n.d1 > n.d0 && n.min_distance > 0 && n.min_distance < n.d0,
           "NeighbourTerm: need alpha > 0 and 0 < min_distance < d0 < d1");
@@ -42,6 +48,10 @@ PotentialBreakdown PotentialField::Terms(Vec2 p, const FieldInput& in) const {
   b.threat *= weights_.threat;
   if (LinkActive(in)) {
     b.link = weights_.link * terms_.link.Value(p, in.link_partners, in.obstacles, *in.predictor);
+  }
+  if (ConnectivityActive(in)) {
+    b.connectivity = weights_.connectivity *
+                     terms_.connectivity.Value(p, *in.known_graph, in.obstacles, *in.predictor);
   }
   return b;
 }
@@ -75,6 +85,10 @@ Eigen::Vector2d PotentialField::Gradient(Eigen::Vector2d pe, const FieldInput& i
   if (LinkActive(in)) {
     g += weights_.link *
          ToEigen(terms_.link.Gradient(p, in.link_partners, in.obstacles, *in.predictor));
+  }
+  if (ConnectivityActive(in)) {
+    g += weights_.connectivity *
+         ToEigen(terms_.connectivity.Gradient(p, *in.known_graph, in.obstacles, *in.predictor));
   }
   return g;
 }

@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "swarmnet/control/connectivity-term.h"
 #include "swarmnet/control/link-term.h"
 #include "swarmnet/control/potential-terms.h"
 #include "swarmnet/control/target.h"
@@ -27,11 +28,12 @@ namespace swarmnet {
 
 // The weights lambda of eq. (1).
 struct PotentialWeights {
-  double goal = 1.0;       // lambda_g
-  double neighbour = 1.0;  // lambda_n
-  double obstacle = 1.0;   // lambda_o
-  double threat = 1.0;     // lambda_m
-  double link = 0.0;       // lambda_c: the communication-aware term (link-term.h); 0 = off
+  double goal = 1.0;          // lambda_g
+  double neighbour = 1.0;     // lambda_n
+  double obstacle = 1.0;      // lambda_o
+  double threat = 1.0;        // lambda_m
+  double link = 0.0;          // lambda_c: the communication-aware term (link-term.h); 0 = off
+  double connectivity = 0.0;  // lambda_k: lambda2 maintenance (connectivity-term.h); 0 = off
 };
 
 // The profiles of the four terms and the threat kill radius R_e (the threat
@@ -43,6 +45,7 @@ struct PotentialTerms {
   KhatibTerm threat = DefaultThreatTerm();
   double kill_radius = std::sqrt(2.0) / 2;  // R_e, paper Sec. IV
   LinkTerm link;
+  ConnectivityTerm connectivity;
 };
 
 // What the vehicle knows, as non-owning views (valid for one evaluation).
@@ -51,7 +54,10 @@ struct PotentialTerms {
 // contributes no gradient (no defined direction).
 // The link term (weights.link > 0) needs link_partners (the known positions
 // of the vehicles whose links this one should keep) and a predictor; without
-// either it is absent.
+// either it is absent. The connectivity term (weights.connectivity > 0)
+// needs known_graph (ConnectivityTerm::Neighbourhood, built once per slot)
+// and the predictor; without either, or with no other node in the graph, it
+// is absent.
 struct FieldInput {
   std::optional<Target> target;
   std::span<const Vec2> neighbours;
@@ -59,6 +65,7 @@ struct FieldInput {
   std::span<const Vec2> threats;
   std::span<const Vec2> link_partners = {};
   const LinkQualityPredictor* predictor = nullptr;
+  const KnownGraph* known_graph = nullptr;
 };
 
 // Owning storage for a FieldInput, reused slot after slot.
@@ -69,9 +76,16 @@ struct FieldInputStorage {
   std::vector<Vec2> threats;
   std::vector<Vec2> link_partners;
   const LinkQualityPredictor* predictor = nullptr;
+  std::optional<KnownGraph> known_graph;
 
   FieldInput View() const {
-    return {target, neighbours, obstacles, threats, link_partners, predictor};
+    return {target,
+            neighbours,
+            obstacles,
+            threats,
+            link_partners,
+            predictor,
+            known_graph ? &*known_graph : nullptr};
   }
   void Clear() {
     target.reset();
@@ -79,6 +93,7 @@ struct FieldInputStorage {
     obstacles.clear();
     threats.clear();
     link_partners.clear();
+    known_graph.reset();
   }
 };
 
@@ -89,7 +104,8 @@ struct PotentialBreakdown {
   double obstacle = 0;
   double threat = 0;
   double link = 0;
-  double Total() const { return goal + neighbour + obstacle + threat + link; }
+  double connectivity = 0;
+  double Total() const { return goal + neighbour + obstacle + threat + link + connectivity; }
 };
 
 class PotentialField {
@@ -108,6 +124,10 @@ class PotentialField {
  private:
   bool LinkActive(const FieldInput& in) const {
     return weights_.link > 0 && in.predictor != nullptr && !in.link_partners.empty();
+  }
+  bool ConnectivityActive(const FieldInput& in) const {
+    return weights_.connectivity > 0 && in.predictor != nullptr && in.known_graph != nullptr &&
+           !in.known_graph->others.empty();
   }
 
   PotentialWeights weights_;
