@@ -1,5 +1,7 @@
 #include "swarmnet/experiment/swarm-scenario.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -192,14 +194,53 @@ void SwarmScenario::Validate() const {
         "must be a finite number, got " + std::to_string(terms.link.threshold_db));
   }
   NonNegative(terms.link.margin_db, "controller.terms.link.margin_db");
-  if (link_pairs != "flows" && link_pairs != "neighbours") {
+  if (link_pairs.mode != "flows" && link_pairs.mode != "neighbours" && link_pairs.mode != "list") {
     Bad("controller.terms.link.pairs",
-        "must be one of \"flows|neighbours\", got \"" + link_pairs + "\"");
+        "must be one of \"flows|neighbours\" or a list of vehicle index pairs, got \"" +
+            link_pairs.mode + "\"");
+  }
+  if (link_pairs.mode != "list" && !link_pairs.list.empty()) {
+    Bad("controller.terms.link.pairs", "a list of pairs needs mode \"list\", got \"" +
+                                           link_pairs.mode + "\" with " +
+                                           std::to_string(link_pairs.list.size()) + " pairs");
+  }
+  if (link_pairs.mode == "list") {
+    const std::string allowed =
+        "; allowed: [i, j] with i != j vehicle indices in 0.." +
+        (vehicles.empty() ? std::string("(no vehicles)") : std::to_string(vehicles.size() - 1)) +
+        ", each pair once (either order)";
+    if (link_pairs.list.empty()) {
+      Bad("controller.terms.link.pairs",
+          "an empty list keeps no link" + allowed + " (or weights.link = 0)");
+    }
+    std::vector<std::array<uint32_t, 2>> seen;
+    for (size_t k = 0; k < link_pairs.list.size(); ++k) {
+      const auto [a, b] = link_pairs.list[k];
+      const std::string f = "controller.terms.link.pairs[" + std::to_string(k) + "]";
+      const std::string pair = "[" + std::to_string(a) + ", " + std::to_string(b) + "]";
+      if (a >= vehicles.size() || b >= vehicles.size()) {
+        Bad(f, pair + " names a vehicle that does not exist" + allowed);
+      }
+      if (a == b) Bad(f, pair + " pairs a vehicle with itself" + allowed);
+      const std::array<uint32_t, 2> key{std::min(a, b), std::max(a, b)};
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        Bad(f, pair + " is listed twice" + allowed);
+      }
+      seen.push_back(key);
+    }
   }
   if (weights.link > 0 && link_pairs == "flows" && flows.empty()) {
     Bad("controller.terms.link.pairs",
         "\"flows\" keeps each flow's endpoints linked, but the scenario has no flows "
         "(add [[flows]] or use \"neighbours\")");
+  }
+  NonNegative(weights.connectivity, "controller.weights.connectivity");
+  Finite(terms.connectivity.threshold_db, "controller.terms.connectivity.threshold_db");
+  Positive(terms.connectivity.width_db, "controller.terms.connectivity.width_db");
+  Positive(terms.connectivity.lambda2_min, "controller.terms.connectivity.lambda2_min");
+  if (terms.connectivity.max_neighbours < 1 || terms.connectivity.max_neighbours > 64) {
+    Bad("controller.terms.connectivity.max_neighbours",
+        "must be in 1..64, got " + std::to_string(terms.connectivity.max_neighbours));
   }
   AtMostMaxSeconds(knowledge_max_age, "controller.knowledge_max_age");
   NonNegative(kill_check_interval, "world.kill_check_interval");

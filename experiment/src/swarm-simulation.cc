@@ -243,8 +243,8 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   for (uint32_t i = 0; i < n; ++i) vehicles.Add(all[i]);
   ControllerHelper{}.Install(ctl, vehicles);
   ctl.SetServer(all[n], *devices[n]);
-  if (sc.weights.link > 0) {
-    // The communication-aware term predicts with the channel's own distance
+  if (sc.weights.link > 0 || sc.weights.connectivity > 0) {
+    // The communication-aware terms predict with the channel's own distance
     // law and obstruction model, the PHY's frequency and its noise over the
     // control rate's bandwidth (no shadowing draw: a vehicle cannot know it).
     LinkPredictorConfig lp;
@@ -258,9 +258,16 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
     st.link_predictor = std::make_unique<PropagationLinkPredictor>(lp);
     ctl.SetLinkPredictor(st.link_predictor.get(), sc.link_pairs == "neighbours");
     std::vector<std::vector<uint32_t>> partners(n);
-    for (const FlowSpec& f : sc.flows) {
-      partners[f.src].push_back(f.dst);
-      partners[f.dst].push_back(f.src);
+    if (sc.link_pairs == "list") {
+      for (const auto& [a, b] : sc.link_pairs.list) {
+        partners[a].push_back(b);
+        partners[b].push_back(a);
+      }
+    } else {
+      for (const FlowSpec& f : sc.flows) {
+        partners[f.src].push_back(f.dst);
+        partners[f.dst].push_back(f.src);
+      }
     }
     for (uint32_t i = 0; i < n; ++i) ctl.SetLinkPartners(i, std::move(partners[i]));
   }

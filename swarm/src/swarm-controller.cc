@@ -199,6 +199,7 @@ void SwarmController::Decide() {
     // gradient step only approaches the boundary geometrically: a vehicle
     // would never be inside.)
     if (storage.target) storage.target = Target::Point(storage.target->center);
+    const Vec2 p = a->mobility->Position(now);
     if (link_predictor_ != nullptr && config_.weights.link > 0) {
       storage.predictor = link_predictor_;
       if (link_all_neighbours_) {
@@ -211,7 +212,12 @@ void SwarmController::Decide() {
         }
       }
     }
-    const Vec2 p = a->mobility->Position(now);
+    if (link_predictor_ != nullptr && config_.weights.connectivity > 0) {
+      // The known graph from where the vehicle stands now, fixed for the slot.
+      storage.predictor = link_predictor_;
+      storage.known_graph = config_.terms.connectivity.Neighbourhood(
+          p, storage.neighbours, storage.obstacles, *link_predictor_);
+    }
     const StepOutcome o = a->stepper.Step(p, field_, storage.View(), world_.Area(), a->rng);
     counters_.steps_shortened += o.shortened ? 1 : 0;
     counters_.escape_slots += o.escaping ? 1 : 0;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -107,6 +109,88 @@ TEST(ScenarioFile, EveryFieldRoundTripsThroughToml) {
   EXPECT_EQ(back.link_pairs, "neighbours");
 }
 
+// controller.terms.link.pairs: a mode name or an explicit list of vehicle
+// index pairs, from a file, --set and C++, printed back as written.
+TEST(ScenarioFile, LinkPairsTakeAnExplicitList) {
+  const SwarmScenario f = ParseScenario(
+      "base = \"fig2\"\n[controller.terms.link]\npairs = [[0, 1], [3, 2]]\n", "pairs.toml");
+  EXPECT_EQ(f.link_pairs.mode, "list");
+  const std::vector<std::array<uint32_t, 2>> want{{0, 1}, {3, 2}};
+  EXPECT_EQ(f.link_pairs.list, want);
+  const std::string toml = ToToml(f);
+  EXPECT_NE(toml.find("pairs = [[0, 1], [3, 2]]\n"), std::string::npos) << toml;
+  const SwarmScenario back = ParseScenario(toml, "dump.toml");
+  EXPECT_EQ(back.link_pairs, f.link_pairs);
+  EXPECT_EQ(EffectiveParams(back), EffectiveParams(f));
+  bool listed = false;
+  for (const auto& [k, v] : EffectiveParams(f)) {
+    if (k == "controller.terms.link.pairs") listed = v == "[[0, 1], [3, 2]]";
+  }
+  EXPECT_TRUE(listed);
+  // --set: the value is TOML, so the list is written as in a file.
+  SwarmScenario set = PaperScenario(2);
+  ApplySet(set, "controller.terms.link.pairs=[[1, 2]]");
+  EXPECT_EQ(set.link_pairs, LinkPairs(std::vector<std::array<uint32_t, 2>>{{1, 2}}));
+  set.Validate();
+  ApplySet(set, "controller.terms.link.pairs=neighbours");
+  EXPECT_EQ(set.link_pairs, "neighbours");
+  EXPECT_TRUE(set.link_pairs.list.empty());
+  EXPECT_THROW(ApplySet(set, "controller.terms.link.pairs=[[1, 2, 3]]"), ScenarioError);
+  EXPECT_THROW(ApplySet(set, "controller.terms.link.pairs=[1, 2]"), ScenarioError);
+  EXPECT_THROW(LoadScenario("fig2", {"controller.terms.link.pairs=[[1, 1]]"}), ScenarioError);
+  // C++: the same checks in Validate().
+  SwarmScenario c = PaperScenario(2);
+  c.link_pairs = std::vector<std::array<uint32_t, 2>>{{0, 3}, {1, 2}};
+  EXPECT_NO_THROW(c.Validate());
+  for (const auto& bad : std::vector<std::vector<std::array<uint32_t, 2>>>{
+           {{0, 4}}, {{2, 2}}, {{0, 1}, {1, 0}}, {}}) {
+    c.link_pairs = bad;
+    EXPECT_THROW(c.Validate(), std::invalid_argument);
+  }
+  c.link_pairs = "everyone";
+  EXPECT_THROW(c.Validate(), std::invalid_argument);
+  c.link_pairs = "flows";
+  c.link_pairs.list = {{0, 1}};  // a list without mode "list"
+  EXPECT_THROW(c.Validate(), std::invalid_argument);
+}
+
+// The connectivity term's keys: absent from the printed form and the params
+// while its weight is 0 (a scenario prints and digests as before the term
+// existed), present and round-tripping when it is on.
+TEST(ScenarioFile, ConnectivityKeysPrintedOnlyWhenTheTermIsOn) {
+  SwarmScenario s = PaperScenario(3);
+  // ([connectivity] is the link-graph measurement's section, always printed.)
+  EXPECT_EQ(ToToml(s).find("[controller.terms.connectivity]"), std::string::npos);
+  EXPECT_EQ(ToToml(s).find("\nconnectivity = "), std::string::npos);
+  for (const auto& [k, v] : EffectiveParams(s)) {
+    EXPECT_EQ(k.find("controller.terms.connectivity"), std::string::npos) << k;
+    EXPECT_NE(k, "controller.weights.connectivity");
+  }
+  // Setting a parameter without the weight changes nothing printed.
+  ApplySet(s, "controller.terms.connectivity.lambda2_min=0.8");
+  EXPECT_EQ(ToToml(s), ToToml(PaperScenario(3)));
+  ApplySet(s, "controller.weights.connectivity=200");
+  ApplySet(s, "controller.terms.connectivity.threshold_db=6.5");
+  ApplySet(s, "controller.terms.connectivity.width_db=12");
+  ApplySet(s, "controller.terms.connectivity.max_neighbours=5");
+  const std::string toml = ToToml(s);
+  EXPECT_NE(toml.find("connectivity = 200"), std::string::npos) << toml;
+  EXPECT_NE(toml.find("[controller.terms.connectivity]\nthreshold_db = 6.5\nwidth_db = 12\n"
+                      "lambda2_min = 0.8\nmax_neighbours = 5\n"),
+            std::string::npos)
+      << toml;
+  const SwarmScenario back = ParseScenario(toml, "dump.toml");
+  EXPECT_EQ(back.weights.connectivity, 200);
+  EXPECT_EQ(back.terms.connectivity.lambda2_min, 0.8);
+  EXPECT_EQ(back.terms.connectivity.max_neighbours, 5u);
+  EXPECT_EQ(EffectiveParams(back), EffectiveParams(s));
+  EXPECT_THROW(ApplySet(s, "controller.terms.connectivity.width_db=0"), ScenarioError);
+  EXPECT_THROW(ApplySet(s, "controller.terms.connectivity.max_neighbours=65"), ScenarioError);
+  SwarmScenario c = PaperScenario(3);
+  c.terms.connectivity.lambda2_min = -1;
+  EXPECT_THROW(c.Validate(), std::invalid_argument);
+}
+
 TEST(ScenarioFile, RelaysRoundTripAndStayOutOfTheTomlWhenDefault) {
   SwarmScenario s = PaperScenario(3);
   // Defaults: no [relays] section, so the TOML (and ContentDigest) of a
@@ -145,8 +229,12 @@ TEST(ScenarioFile, EffectiveParamsListsEveryDocumentedKey) {
   for (const auto& k : DocumentedKeys()) {
     std::string key = k.key;
     if (const size_t n = key.find(".N."); n != std::string::npos) key.replace(n, 3, ".0.");
-    // The swarm.* keys are listed only when the generator is on (below).
-    EXPECT_EQ(names.count(key), key.rfind("swarm.", 0) == 0 ? 0u : 1u) << key;
+    // The swarm.* keys are listed only when the generator is on (below), the
+    // connectivity term's only when its weight is > 0 (ConnectivityKeys...).
+    const bool hidden = key.rfind("swarm.", 0) == 0 ||
+                        key.rfind("controller.terms.connectivity.", 0) == 0 ||
+                        key == "controller.weights.connectivity";
+    EXPECT_EQ(names.count(key), hidden ? 0u : 1u) << key;
   }
   EXPECT_EQ(names.size(), params.size()) << "duplicate parameter names";
 }

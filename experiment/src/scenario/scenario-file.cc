@@ -9,6 +9,7 @@
 #include "scenario/toml-type-name.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -34,7 +35,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using Ref = std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*,
                          std::string*, Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*,
                          ExchangeMode*, WifiStandard*, FaultKind*, InterferenceModel*,
-                         CaptureModel*, StepMethod*, RelayMode*, RelayPlannerKind*>;
+                         CaptureModel*, StepMethod*, RelayMode*, RelayPlannerKind*, LinkPairs*>;
 
 // Allowed interval of a number (closed unless *_open).
 struct Range {
@@ -115,6 +116,9 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
       {"controller.weights.threat", SN_REF(S, s.weights.threat), kNonNegative, "lambda_m"},
       {"controller.weights.link", SN_REF(S, s.weights.link), kNonNegative,
        "lambda_c: communication-aware term (0: off)"},
+      {"controller.weights.connectivity", SN_REF(S, s.weights.connectivity), kNonNegative,
+       "lambda_k: lambda2 maintenance of the known graph (0: off; the "
+       "controller.terms.connectivity.* keys are printed only when > 0)"},
       {"controller.terms.neighbour.alpha", SN_REF(S, s.terms.neighbour.alpha), kPositive,
        "neighbour profile strength"},
       {"controller.terms.neighbour.d0", SN_REF(S, s.terms.neighbour.d0), kPositive,
@@ -138,7 +142,19 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
       {"controller.terms.link.margin_db", SN_REF(S, s.terms.link.margin_db), kNonNegative,
        "the link term is zero while predicted SNR >= threshold + margin [dB]"},
       {"controller.terms.link.pairs", SN_REF(S, s.link_pairs), kAny,
-       "links the term keeps: each flow's endpoints, or every known neighbour", "flows|neighbours"},
+       "links the term keeps: each flow's endpoints, every known neighbour, or the listed "
+       "vehicle index pairs [[i, j], ...]",
+       "flows|neighbours"},
+      {"controller.terms.connectivity.threshold_db", SN_REF(S, s.terms.connectivity.threshold_db),
+       kAny, "edge weight 0 at or below this predicted SNR [dB]"},
+      {"controller.terms.connectivity.width_db", SN_REF(S, s.terms.connectivity.width_db),
+       kPositive, "edge weight rises (C^1 smoothstep) to 1 at threshold_db + width_db [dB]"},
+      {"controller.terms.connectivity.lambda2_min", SN_REF(S, s.terms.connectivity.lambda2_min),
+       kPositive, "the term max(0, lambda2_min - lambda2)^2 is zero above this lambda2"},
+      {"controller.terms.connectivity.max_neighbours",
+       SN_REF(S, s.terms.connectivity.max_neighbours),
+       {1, 64},
+       "the known graph keeps at most this many neighbours (nearest of the vehicle's component)"},
       {"controller.step.method", SN_REF(S, s.step.method), kAny,
        "how a slot's move is chosen: gradient (explicit step) or proximal (implicit step, "
        "smooth along obstacle contours; docs/models/contour-following.md)"},
@@ -486,6 +502,9 @@ std::string Allowed(const Field<T>& f) {
           return "an array of [x, y] points";
         } else if constexpr (std::is_same_v<V, std::vector<uint32_t>>) {
           return "an array of integers >= 0";
+        } else if constexpr (std::is_same_v<V, LinkPairs>) {
+          return "one of \"" + std::string(f.choices) +
+                 "\", or an array of [i, j] vehicle index pairs";
         } else {
           Range r = f.range;
           r.lo = std::max(r.lo, static_cast<double>(std::numeric_limits<V>::min()));
@@ -587,6 +606,38 @@ void SetField(T& target, const Field<T>& f, const toml::node& n, const Source& s
             out.push_back(static_cast<uint32_t>(v->get()));
           }
           *p = std::move(out);
+        } else if constexpr (std::is_same_v<V, LinkPairs>) {
+          // A mode name, or [[i, j], ...]; Validate() checks the indices
+          // against the vehicles, self pairs and duplicates.
+          if (const auto* str = n.as_string()) {
+            const std::string v = str->get();
+            if (v != "flows" && v != "neighbours") {
+              Fail(src, &n, key, "\"" + v + "\" is not allowed; " + Allowed(f));
+            }
+            *p = LinkPairs(v);
+            return;
+          }
+          const auto* a = n.as_array();
+          if (a == nullptr) wrong(Allowed(f));
+          std::vector<std::array<uint32_t, 2>> out;
+          for (size_t i = 0; i < a->size(); ++i) {
+            const auto* pair = a->get(i)->as_array();
+            const toml::value<int64_t>* ends[2] = {nullptr, nullptr};
+            if (pair != nullptr && pair->size() == 2) {
+              ends[0] = pair->get(0)->as_integer();
+              ends[1] = pair->get(1)->as_integer();
+            }
+            if (ends[0] == nullptr || ends[1] == nullptr || ends[0]->get() < 0 ||
+                ends[1]->get() < 0 || ends[0]->get() > 0xffffffffLL ||
+                ends[1]->get() > 0xffffffffLL) {
+              Fail(src, a->get(i), key + "[" + std::to_string(i) + "]",
+                   std::string("got ") + TomlTypeName(*a->get(i)) +
+                       "; allowed: [i, j], two vehicle indices (integers >= 0)");
+            }
+            out.push_back(
+                {static_cast<uint32_t>(ends[0]->get()), static_cast<uint32_t>(ends[1]->get())});
+          }
+          *p = LinkPairs(std::move(out));
         } else {
           const auto* i = n.as_integer();
           if (i == nullptr) wrong(Allowed(f));
@@ -752,6 +803,12 @@ bool IsGenerated(std::string_view key) {
   return false;
 }
 bool Printed(const SwarmScenario& s, std::string_view key) {
+  // The connectivity term's keys appear only when it is on: a scenario
+  // without it prints, and digests, exactly as before the term existed.
+  if (s.weights.connectivity == 0 && (key == "controller.weights.connectivity" ||
+                                      key.rfind("controller.terms.connectivity.", 0) == 0)) {
+    return false;
+  }
   if (s.swarm.vehicles == 0) return key.rfind("swarm.", 0) != 0;
   return !IsGenerated(key);
 }
@@ -841,6 +898,14 @@ std::string FormatRef(const Ref& ref, bool toml) {
         } else if constexpr (std::is_same_v<V, std::vector<uint32_t>>) {
           std::string out = "[";
           for (size_t i = 0; i < p->size(); ++i) out += (i ? ", " : "") + std::to_string((*p)[i]);
+          return out + "]";
+        } else if constexpr (std::is_same_v<V, LinkPairs>) {
+          if (p->mode != "list") return toml ? Quote(p->mode) : p->mode;
+          std::string out = "[";
+          for (size_t i = 0; i < p->list.size(); ++i) {
+            out += (i ? ", [" : "[") + std::to_string(p->list[i][0]) + ", " +
+                   std::to_string(p->list[i][1]) + "]";
+          }
           return out + "]";
         } else {
           return std::to_string(

@@ -8,6 +8,7 @@
 // Units: metres, seconds, m/s, rad/s, dBm, bit/s unless a name says otherwise.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -134,6 +135,23 @@ struct RelaySpec {
   friend bool operator==(const RelaySpec&, const RelaySpec&) = default;
 };
 
+// Whose links the communication-aware term keeps: mode "flows" (each flow's
+// other endpoint), "neighbours" (every vehicle it knows) or "list" (the
+// vehicle index pairs in `list`, each kept both ways). Assigning a mode name
+// or a list of pairs sets both members; `pairs == "flows"` compares the mode.
+struct LinkPairs {
+  std::string mode = "flows";
+  std::vector<std::array<uint32_t, 2>> list{};  // mode "list" only
+
+  LinkPairs() = default;
+  LinkPairs(const char* m) : mode(m) {}                  // NOLINT(google-explicit-constructor)
+  LinkPairs(std::string m) : mode(std::move(m)) {}       // NOLINT(google-explicit-constructor)
+  LinkPairs(std::vector<std::array<uint32_t, 2>> pairs)  // NOLINT(google-explicit-constructor)
+      : mode("list"), list(std::move(pairs)) {}
+  bool operator==(const LinkPairs&) const = default;
+  friend bool operator==(const LinkPairs& p, const char* m) { return p.mode == m; }
+};
+
 struct SwarmScenario {
   std::string name = "custom";
   SwarmLayoutSpec swarm{};
@@ -152,9 +170,9 @@ struct SwarmScenario {
   int algorithm = 1;  // 1: local sensing only, 2: collaborative (paper Algs. 1, 2)
   PotentialWeights weights{};
   PotentialTerms terms{};
-  // Whose links the communication-aware term (weights.link > 0) keeps:
-  // "flows" (each flow's other endpoint) or "neighbours" (every known vehicle).
-  std::string link_pairs = "flows";
+  // Whose links the communication-aware term (weights.link > 0) keeps
+  // (controller.terms.link.pairs): "flows", "neighbours" or an explicit list.
+  LinkPairs link_pairs{};
   StepConfig step{};  // step.slot is the control slot (= snapshot length below)
   EscapeConfig escape{};
   double knowledge_max_age = 3;  // s, vehicle and threat items expire after this

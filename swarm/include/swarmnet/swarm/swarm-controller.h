@@ -84,6 +84,10 @@ class SwarmController : public SimObject, private ExchangeHost {
   // slot a vehicle uses the positions it knows of those partners (a partner
   // it knows nothing of, or no longer, is skipped) and the obstacles it
   // knows. `all_neighbours`: every vehicle it knows is a partner instead.
+  // The connectivity term (weights.connectivity > 0; control/connectivity-
+  // term.h) uses the same predictor: each slot a vehicle builds its known
+  // graph from its own position, the vehicle positions it knows and the
+  // obstacles it knows (ConnectivityTerm::Neighbourhood).
   void SetLinkPredictor(const LinkQualityPredictor* predictor, bool all_neighbours = false);
   void SetLinkPartners(uint32_t vehicle, std::vector<uint32_t> partners);
 
