@@ -5,6 +5,7 @@
 // threshold + margin, and the flow keeps delivering.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -63,6 +64,30 @@ TEST(LinkTermClosedLoop, KeepsAFlowsEndpointsLinked) {
   EXPECT_EQ(LateBytes(without), 0u);
   EXPECT_LT(FinalSeparation(with), 80);       // held near SNR = 15 dB, about 42 m
   EXPECT_GT(LateBytes(with), 20u * 256 * 5);  // most of 20 s x ~9.8 packets/s
+}
+
+// An explicit pair list naming the flow's endpoints keeps the same links as
+// pairs = "flows": the same run, position for position; a list naming no
+// pair of this flow does not hold them together.
+TEST(LinkTermClosedLoop, ExplicitPairsKeepTheListedLinks) {
+  SwarmScenario flows = Diverging(500);
+  flows.duration = 60;
+  SwarmScenario listed = flows;
+  listed.link_pairs = std::vector<std::array<uint32_t, 2>>{{1, 0}};
+  listed.Validate();
+  const SwarmResult a = RunSwarmScenario(flows);
+  const SwarmResult b = RunSwarmScenario(listed);
+  ASSERT_EQ(a.trajectories.size(), b.trajectories.size());
+  for (size_t i = 0; i < a.trajectories.size(); ++i) {
+    EXPECT_EQ(a.trajectories[i].x, b.trajectories[i].x) << i;
+    EXPECT_EQ(a.trajectories[i].y, b.trajectories[i].y) << i;
+  }
+  // Three vehicles, the list keeps only 1-2: vehicles 0 and 1 drift apart.
+  SwarmScenario other = listed;
+  other.vehicles.push_back({145, 25});
+  other.link_pairs = std::vector<std::array<uint32_t, 2>>{{1, 2}};
+  other.Validate();
+  EXPECT_GT(FinalSeparation(RunSwarmScenario(other)), FinalSeparation(b) + 20);
 }
 
 }  // namespace
