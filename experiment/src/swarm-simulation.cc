@@ -245,12 +245,12 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   ControllerHelper{}.Install(ctl, vehicles);
   ctl.SetServer(all[n], *devices[n]);
   // The relay criteria that judge predicted links (articulation, snr_margin)
-  // use the same predictor as the communication-aware term.
+  // use the same predictor as the communication-aware terms.
   const bool relay_predicts = sc.relays.mode == RelayMode::kEvent &&
                               (sc.relays.criteria.Has(RelayCriterion::kArticulation) ||
                                sc.relays.criteria.Has(RelayCriterion::kSnrMargin));
-  if (sc.weights.link > 0 || relay_predicts) {
-    // The communication-aware term predicts with the channel's own distance
+  if (sc.weights.link > 0 || sc.weights.connectivity > 0 || relay_predicts) {
+    // The communication-aware terms predict with the channel's own distance
     // law and obstruction model, the PHY's frequency and its noise over the
     // control rate's bandwidth (no shadowing draw: a vehicle cannot know it).
     LinkPredictorConfig lp;
@@ -266,9 +266,16 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   if (sc.weights.link > 0) {
     ctl.SetLinkPredictor(st.link_predictor.get(), sc.link_pairs == "neighbours");
     std::vector<std::vector<uint32_t>> partners(n);
-    for (const FlowSpec& f : sc.flows) {
-      partners[f.src].push_back(f.dst);
-      partners[f.dst].push_back(f.src);
+    if (sc.link_pairs == "list") {
+      for (const auto& [a, b] : sc.link_pairs.list) {
+        partners[a].push_back(b);
+        partners[b].push_back(a);
+      }
+    } else {
+      for (const FlowSpec& f : sc.flows) {
+        partners[f.src].push_back(f.dst);
+        partners[f.dst].push_back(f.src);
+      }
     }
     for (uint32_t i = 0; i < n; ++i) ctl.SetLinkPartners(i, std::move(partners[i]));
   }
