@@ -263,7 +263,7 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
     lp.noise_floor_dbm = WToDbm(devices[0]->Phy().NoiseW(*control_mode));
     st.link_predictor = std::make_unique<PropagationLinkPredictor>(lp);
   }
-  if (sc.weights.link > 0) {
+  if (sc.weights.link > 0 || sc.weights.connectivity > 0) {
     ctl.SetLinkPredictor(st.link_predictor.get(), sc.link_pairs == "neighbours");
     std::vector<std::vector<uint32_t>> partners(n);
     if (sc.link_pairs == "list") {
