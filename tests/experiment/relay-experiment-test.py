@@ -55,10 +55,11 @@ def main():
 
     # 1. every row and column, with finite values.
     for label in ("(a) no relays", "(b) always-on relays", "(c) event-triggered relays",
-                  "(d) communication-aware control", "p = 0 ", "p = 0.2 ", "p = 0.5 "):
+                  "(d) communication-aware control", "(e) connectivity maintenance",
+                  "(f) event-triggered relays, all criteria", "p = 0 ", "p = 0.2 ", "p = 0.5 "):
         if label not in out:
             fail(f"no row {label!r} in the script's tables")
-    if set(res["remedies"]) != {"none", "always", "event", "link"}:
+    if set(res["remedies"]) != {"none", "always", "event", "link", "connectivity", "event-all"}:
         fail(f"remedies {sorted(res['remedies'])}")
     if set(res["loss"]) != {f"{k}:{p}" for k in ("none", "link") for p in ("0", "0.2", "0.5")}:
         fail(f"loss levels {sorted(res['loss'])}")
@@ -140,6 +141,16 @@ def main():
                        "AND name = 'relay_requests_sent'", (rid, n)).fetchone()[0] <= 0:
             fail(f"event run {r}: relay_requests_sent is 0")
 
+    # (f): the requests carry the new reason bits' criteria in their params.
+    for r, rid in run_ids("shadowing-event-all-2-runs-20s").items():
+        crit = con.execute("SELECT value FROM params WHERE run_id = ? AND name = 'relays.criteria'",
+                           (rid,)).fetchone()
+        if crit is None or crit[0] != "loss,discovery,articulation,snr_margin":
+            fail(f"event-all run {r}: relays.criteria {crit}")
+        if not con.execute("SELECT COUNT(*) FROM relay_events WHERE run_id = ? AND kind = 'request'",
+                           (rid,)).fetchone()[0]:
+            fail(f"event-all run {r}: no request")
+
     def path(rid):
         return con.execute("SELECT node, snapshot, x, y FROM trajectories WHERE run_id = ? AND node < ? "
                            "ORDER BY node, snapshot", (rid, n)).fetchall()
@@ -150,6 +161,12 @@ def main():
         a, b = path(rid), path(none[r])
         if a == b:
             fail(f"link run {r}: trajectories equal to the no-relay run's: the link term did nothing")
+    for r, rid in run_ids("shadowing-connectivity-2-runs-20s").items():
+        if con.execute("SELECT value FROM params WHERE run_id = ? AND name = "
+                       "'controller.weights.connectivity'", (rid,)).fetchone()[0] != "1000":
+            fail(f"connectivity run {r}: controller.weights.connectivity is not 1000")
+        if path(rid) == path(none[r]):
+            fail(f"connectivity run {r}: trajectories equal to the no-relay run's: the term did nothing")
     for rid, r, p in con.execute("SELECT r.run_id, r.run, p.value FROM runs r JOIN params p ON "
                                  "p.run_id = r.run_id AND p.name = 'faults.0.probability' WHERE "
                                  "r.sweep = 'shadowing-loss-2-runs-20s'").fetchall():
