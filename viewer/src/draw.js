@@ -26,33 +26,15 @@ SN.drawFrame = function (ctx, m, view, c, layers, focus) {
     threats: 0, links: 0, linked: 0, obstructed: 0, routes: 0, trails: 0, articulation: 0,
     relays: 0, requests: 0, acks: 0, lost: 0, dispatched: 0, relayRequests: 0 };
   ctx.save();
-  ctx.clearRect(0, 0, view.w, view.h);
-  ctx.fillStyle = "#fff";
-  ctx.fillRect(0, 0, view.w, view.h);
+  // --- the static layer (background, area, obstacles, threat orbits):
+  // drawn once per view into an offscreen canvas and copied each frame ---
+  const layer = SN.staticLayer(ctx, m, view, layers);
+  ctx.drawImage(layer.canvas, 0, 0, view.w, view.h);
+  stats.obstacles = layer.obstacles;
   const X = (x) => view.sx(x), Y = (y) => view.sy(y), R = (r) => r * view.scale;
   const p = { x: 0, y: 0 }, q = { x: 0, y: 0 };
+  const dpr = ctx.getTransform().a || 1;
 
-  // --- area ---
-  if (m.raw.area) {
-    const [x0, y0, x1, y1] = m.raw.area;
-    ctx.strokeStyle = "#c8c8c8"; ctx.lineWidth = 1; ctx.setLineDash([]);
-    ctx.strokeRect(X(x0), Y(y1), R(x1 - x0), R(y1 - y0));
-  }
-  // --- obstacles ---
-  if (layers.obstacles) {
-    ctx.fillStyle = "rgba(120,120,120,0.55)"; ctx.strokeStyle = "#505050"; ctx.lineWidth = 1;
-    for (const o of m.obstacles) {
-      ctx.beginPath();
-      if (o.polygon && o.polygon.length > 2) {
-        o.polygon.forEach(([x, y], n) => (n ? ctx.lineTo(X(x), Y(y)) : ctx.moveTo(X(x), Y(y))));
-        ctx.closePath();
-      } else {
-        ctx.arc(X(o.x), Y(o.y), Math.max(R(o.r), 1), 0, 2 * Math.PI);
-      }
-      ctx.fill(); ctx.stroke();
-      stats.obstacles++;
-    }
-  }
   // --- target (the old one until the change) ---
   if (layers.target) {
     const changed = m.targetChange !== null && t >= m.targetChange;
@@ -71,45 +53,35 @@ SN.drawFrame = function (ctx, m, view, c, layers, focus) {
       ctx.fillRect(X(m.server.x) - 5, Y(m.server.y) - 5, 10, 10);
     }
   }
-  // --- threats: orbits dashed, the threat itself with its kill disc ---
+  // --- threats: the threat a red triangle with its kill disc (the orbits
+  // are in the static layer); one path for all triangles, one for all discs ---
   if (layers.threats) {
-    ctx.strokeStyle = "rgba(214,39,40,0.6)"; ctx.lineWidth = 1.2; ctx.setLineDash([6, 4]);
-    ctx.beginPath();
-    for (const o of m.orbits) { ctx.moveTo(X(o.x) + R(o.r), Y(o.y)); ctx.arc(X(o.x), Y(o.y), R(o.r), 0, 2 * Math.PI); }
-    ctx.stroke(); ctx.setLineDash([]);
     const kill = Number(m.params["world.kill_radius"] || 0);
-    ctx.fillStyle = "#d62728";
+    const tri = new Path2D(), discs = new Path2D();
     for (let j = 0; j < m.threats; j++) {
       if (!SN.threatAt(m, j, c, p)) continue;
-      ctx.beginPath();
-      ctx.moveTo(X(p.x), Y(p.y) - 7); ctx.lineTo(X(p.x) + 6, Y(p.y) + 5); ctx.lineTo(X(p.x) - 6, Y(p.y) + 5);
-      ctx.closePath(); ctx.fill();
-      if (kill > 0) {
-        ctx.beginPath(); ctx.arc(X(p.x), Y(p.y), R(kill), 0, 2 * Math.PI);
-        ctx.strokeStyle = "rgba(214,39,40,0.35)"; ctx.stroke();
-      }
+      const x = X(p.x), y = Y(p.y);
+      tri.moveTo(x, y - 7); tri.lineTo(x + 6, y + 5); tri.lineTo(x - 6, y + 5); tri.closePath();
+      if (kill > 0) { discs.moveTo(x + R(kill), y); discs.arc(x, y, R(kill), 0, 2 * Math.PI); }
       stats.threats++;
     }
+    ctx.fillStyle = "#d62728"; ctx.fill(tri);
+    if (kill > 0) { ctx.strokeStyle = "rgba(214,39,40,0.35)"; ctx.lineWidth = 1; ctx.stroke(discs); }
   }
-  // --- trails ---
+  // --- trails: the recorded part (snapshots k0..k) from a bitmap made once
+  // per snapshot and view, then each vehicle's last leg to where it is now ---
   if (layers.trails) {
-    const span = m.N > 100 ? 20 : m.S;
-    const k0 = Math.max(0, k - span);
+    const trail = SN.trailLayer(ctx, m, view, k);
+    ctx.drawImage(trail.canvas, 0, 0, view.w, view.h);
+    stats.trails = trail.trails;
     ctx.lineWidth = m.N > 100 ? 0.8 : 1.6;
     for (let h = 0; h < SN.VEHICLE_HUES; h++) {
       ctx.strokeStyle = SN.vehicleColour(h, m.N > 100 ? 0.35 : 0.7);
       ctx.beginPath();
       for (let i = h; i < m.N; i += SN.VEHICLE_HUES) {
-        if (m.isRelay[i]) continue;  // the relay layer draws the AVs' flights
-        let open = false;
-        for (let s = k0; s <= k; s++) {
-          const a = (s * m.N + i) * 2;
-          if (m.pos[a] === SN.NO_POSITION || (s > k0 && !m.alive[s * m.N + i] && !m.alive[(s - 1) * m.N + i])) { open = false; continue; }
-          const x = X(m.pos[a] / 100), y = Y(m.pos[a + 1] / 100);
-          if (open) ctx.lineTo(x, y); else { ctx.moveTo(x, y); open = true; }
-        }
-        if (open && SN.positionAt(m, i, c, p)) ctx.lineTo(X(p.x), Y(p.y));
-        stats.trails++;
+        const a = (k * m.N + i) * 2;
+        if (m.isRelay[i] || m.pos[a] === SN.NO_POSITION || !SN.positionAt(m, i, c, p)) continue;
+        ctx.moveTo(X(m.pos[a] / 100), Y(m.pos[a + 1] / 100)); ctx.lineTo(X(p.x), Y(p.y));
       }
       ctx.stroke();
     }
@@ -119,36 +91,41 @@ SN.drawFrame = function (ctx, m, view, c, layers, focus) {
   let hoveredLink = null;
   if (layers.links && m.links) {
     const L = m.links, l0 = L.offsets[k], l1 = L.offsets[k + 1];
-    const groups = new Map();
+    const thin = l1 - l0 > SN.THIN_LINKS_ABOVE;
+    // Style bucket: quality in tenths x up x bridge (0..43), obstructed x
+    // up x bridge (44..47); one Path2D per bucket, node positions computed
+    // once per frame.
+    const at = SN.screenPositions(m, view, c), paths = new Array(48);
     for (let l = l0; l < l1; l++) {
-      const pa = SN.nodePosition(m, L.ab[2 * l], c, p), pb = SN.nodePosition(m, L.ab[2 * l + 1], c, q);
-      if (!pa || !pb) continue;
-      const v = l * 6, qual = Math.min(L.values[v], L.values[v + 1]);
-      const linked = L.flags[l] & 1, bridge = (L.flags[l] >> 1) & 1;
-      const obstructed = L.values[v + 5] >= SN.OBSTRUCTION_DOMINATES_DB ? 1 : 0;
-      const style = obstructed ? `o${linked}${bridge}` : `q${Math.round(Math.max(0, Math.min(1, qual)) * 10)}${linked}${bridge}`;
-      let g = groups.get(style);
-      if (!g) groups.set(style, (g = { qual: Math.round(Math.max(0, Math.min(1, qual)) * 10) / 10, linked, bridge, obstructed, xy: [] }));
-      g.xy.push(X(pa.x), Y(pa.y), X(pb.x), Y(pb.y));
+      const na = L.ab[2 * l], nb = L.ab[2 * l + 1];
+      if (!at.ok[na] || !at.ok[nb]) continue;
+      const v = l * 6, f = L.flags[l], linked = f & 1;
+      const obstructed = L.values[v + 5] >= SN.OBSTRUCTION_DOMINATES_DB;
+      const qual = Math.min(L.values[v], L.values[v + 1]);
+      const b = (obstructed ? 44 : Math.round(Math.max(0, Math.min(1, qual || 0)) * 10) * 4) + (linked << 1) + ((f >> 1) & 1);
+      const path = paths[b] || (paths[b] = new Path2D());
+      if (obstructed) SN.dashedLine(path, at.x[na], at.y[na], at.x[nb], at.y[nb]);
+      else { path.moveTo(at.x[na], at.y[na]); path.lineTo(at.x[nb], at.y[nb]); }
       stats.links++;
       if (linked) stats.linked++;
       if (obstructed) stats.obstructed++;
       if (focus && focus.link === l) hoveredLink = l;
     }
-    for (const g of groups.values()) {
-      if (g.obstructed) {
-        ctx.strokeStyle = g.linked ? "rgba(214,39,40,0.9)" : "rgba(214,39,40,0.45)";
-        ctx.setLineDash([5, 4]);
+    for (let b = 0; b < 48; b++) {
+      if (!paths[b]) continue;
+      const linked = (b >> 1) & 1, bridge = b & 1;
+      if (b >= 44) {
+        ctx.strokeStyle = linked ? "rgba(214,39,40,0.9)" : "rgba(214,39,40,0.45)";
       } else {
-        ctx.strokeStyle = SN.qualityColour(g.qual, g.linked ? 0.85 : 0.25);
-        ctx.setLineDash([]);
+        ctx.strokeStyle = SN.qualityColour((b >> 2) / 10, linked ? (thin ? 1 : 0.85) : thin ? 0.35 : 0.25);
       }
-      ctx.lineWidth = (g.linked ? 1.6 : 0.7) + (g.bridge ? 1.6 : 0);
-      ctx.beginPath();
-      for (let j = 0; j < g.xy.length; j += 4) { ctx.moveTo(g.xy[j], g.xy[j + 1]); ctx.lineTo(g.xy[j + 2], g.xy[j + 3]); }
-      ctx.stroke();
+      // Many links: 1 device pixel wide whether up or not (up ones opaque,
+      // down ones faint), bridges 2 px wider; the software renderer strokes
+      // a line of at most one device pixel as a hairline, some 15 times
+      // faster than a 1.6 px one (docs/VIEWER.md, "Frame times").
+      ctx.lineWidth = thin ? 1 / dpr + (bridge ? 2 : 0) : (linked ? 1.6 : 0.7) + (bridge ? 1.6 : 0);
+      ctx.stroke(paths[b]);
     }
-    ctx.setLineDash([]);
     if (hoveredLink !== null) {
       const pa = SN.nodePosition(m, L.ab[2 * hoveredLink], c, p), pb = SN.nodePosition(m, L.ab[2 * hoveredLink + 1], c, q);
       ctx.strokeStyle = "rgba(31,95,191,0.8)"; ctx.lineWidth = 4;
@@ -266,4 +243,117 @@ SN.nodePosition = function (m, node, c, out) {
   if (node >= 0 && node < m.N && SN.positionAt(m, node, c, out)) return out;
   if (m.server && node === m.server.id) { out.x = m.server.x; out.y = m.server.y; return out; }
   return null;
+};
+
+// Above this many links in a snapshot they are drawn 1 device pixel wide.
+SN.THIN_LINKS_ABOVE = 2000;
+
+// The layers that do not change while the view stays: background, area,
+// obstacles and threat orbits, drawn into an offscreen canvas of the map's
+// size in device pixels, redrawn when the view (size, pan, zoom) or the
+// obstacle/threat layer switches change. Returns {canvas, obstacles}.
+SN.staticLayer = function (ctx, m, view, layers) {
+  const W = ctx.canvas.width, H = ctx.canvas.height, dpr = ctx.getTransform().a || 1;
+  const key = [W, H, dpr, view.w, view.h, view.scale, view.cx, view.cy, layers.obstacles, layers.threats].join(" ");
+  if (m.staticLayer && m.staticLayer.key === key) return m.staticLayer;
+  const canvas = m.staticLayer ? m.staticLayer.canvas : document.createElement("canvas");
+  canvas.width = W; canvas.height = H;
+  const g = canvas.getContext("2d");
+  g.setTransform(dpr, 0, 0, dpr, 0, 0);
+  g.fillStyle = "#fff";
+  g.fillRect(0, 0, view.w, view.h);
+  const X = (x) => view.sx(x), Y = (y) => view.sy(y), R = (r) => r * view.scale;
+  if (m.raw.area) {
+    const [x0, y0, x1, y1] = m.raw.area;
+    g.strokeStyle = "#c8c8c8"; g.lineWidth = 1;
+    g.strokeRect(X(x0), Y(y1), R(x1 - x0), R(y1 - y0));
+  }
+  let obstacles = 0;
+  if (layers.obstacles) {
+    const path = new Path2D();
+    for (const o of m.obstacles) {
+      if (o.polygon && o.polygon.length > 2) {
+        o.polygon.forEach(([x, y], n) => (n ? path.lineTo(X(x), Y(y)) : path.moveTo(X(x), Y(y))));
+        path.closePath();
+      } else {
+        const r = Math.max(R(o.r), 1);
+        path.moveTo(X(o.x) + r, Y(o.y)); path.arc(X(o.x), Y(o.y), r, 0, 2 * Math.PI);
+      }
+      obstacles++;
+    }
+    // Overlapping obstacles: "nonzero" fills their union once (no darker overlap).
+    g.fillStyle = "rgba(120,120,120,0.55)"; g.fill(path);
+    g.strokeStyle = "#505050"; g.lineWidth = 1; g.stroke(path);
+  }
+  if (layers.threats && m.orbits.length) {
+    g.strokeStyle = "rgba(214,39,40,0.6)"; g.lineWidth = 1.2; g.setLineDash([6, 4]);
+    g.beginPath();
+    for (const o of m.orbits) { g.moveTo(X(o.x) + R(o.r), Y(o.y)); g.arc(X(o.x), Y(o.y), R(o.r), 0, 2 * Math.PI); }
+    g.stroke();
+  }
+  m.staticLayer = { key, canvas, obstacles };
+  return m.staticLayer;
+};
+
+// Every node's position on the canvas at fractional snapshot c, computed
+// once per frame for the layers that join nodes: {x, y, ok} indexed by node
+// id (vehicles and AVs 0..N-1, and the server's id).
+SN.screenPositions = function (m, view, c) {
+  const n = Math.max(m.N, m.server ? m.server.id + 1 : 0);
+  if (!m.screen || m.screen.x.length !== n) m.screen = { x: new Float64Array(n), y: new Float64Array(n), ok: new Uint8Array(n) };
+  const out = m.screen, p = { x: 0, y: 0 };
+  for (let i = 0; i < n; i++) {
+    const ok = SN.nodePosition(m, i, c, p) !== null;
+    out.ok[i] = ok ? 1 : 0;
+    if (ok) { out.x[i] = view.sx(p.x); out.y[i] = view.sy(p.y); }
+  }
+  return out;
+};
+
+// Every vehicle's trail up to snapshot k (the last 20 snapshots above 100
+// vehicles), one path per hue, into an offscreen canvas kept until the
+// snapshot or the view changes. Returns {canvas, trails}.
+SN.trailLayer = function (ctx, m, view, k) {
+  const W = ctx.canvas.width, H = ctx.canvas.height, dpr = ctx.getTransform().a || 1;
+  const key = [k, W, H, dpr, view.w, view.h, view.scale, view.cx, view.cy].join(" ");
+  if (m.trailLayer && m.trailLayer.key === key) return m.trailLayer;
+  const canvas = m.trailLayer ? m.trailLayer.canvas : document.createElement("canvas");
+  canvas.width = W; canvas.height = H;
+  const g = canvas.getContext("2d");
+  g.setTransform(dpr, 0, 0, dpr, 0, 0);
+  g.clearRect(0, 0, view.w, view.h);
+  const X = (x) => view.sx(x), Y = (y) => view.sy(y);
+  const span = m.N > 100 ? 20 : m.S, k0 = Math.max(0, k - span);
+  let trails = 0;
+  g.lineWidth = m.N > 100 ? 0.8 : 1.6;
+  for (let h = 0; h < SN.VEHICLE_HUES; h++) {
+    g.strokeStyle = SN.vehicleColour(h, m.N > 100 ? 0.35 : 0.7);
+    g.beginPath();
+    for (let i = h; i < m.N; i += SN.VEHICLE_HUES) {
+      if (m.isRelay[i]) continue;  // the relay layer draws the AVs' flights
+      let open = false;
+      for (let s = k0; s <= k; s++) {
+        const a = (s * m.N + i) * 2;
+        if (m.pos[a] === SN.NO_POSITION || (s > k0 && !m.alive[s * m.N + i] && !m.alive[(s - 1) * m.N + i])) { open = false; continue; }
+        const x = X(m.pos[a] / 100), y = Y(m.pos[a + 1] / 100);
+        if (open) g.lineTo(x, y); else { g.moveTo(x, y); open = true; }
+      }
+      trails++;
+    }
+    g.stroke();
+  }
+  m.trailLayer = { key, canvas, trails };
+  return m.trailLayer;
+};
+
+// A dashed line (5 px on, 4 px off, from a) as separate segments of `path`:
+// the software renderer strokes these 2-3 times faster than setLineDash.
+SN.dashedLine = function (path, ax, ay, bx, by) {
+  const dx = bx - ax, dy = by - ay, len = Math.hypot(dx, dy);
+  if (!(len > 0)) return;
+  const ux = dx / len, uy = dy / len;
+  for (let s = 0; s < len; s += 9) {
+    const e = Math.min(len, s + 5);
+    path.moveTo(ax + ux * s, ay + uy * s); path.lineTo(ax + ux * e, ay + uy * e);
+  }
 };

@@ -30,7 +30,9 @@ SN.App = class {
     const key = document.getElementById("link-key");
     key.innerHTML = m.links
       ? `Links: colour = worse direction's frame success (red 0 \u2026 green 1), thick = up, ` +
-        `thicker = bridge, <span style="color:#d62728">dashed red</span> = Fresnel obstruction \u2265 ${SN.OBSTRUCTION_DOMINATES_DB} dB.`
+        `thicker = bridge, <span style="color:#d62728">dashed red</span> = Fresnel obstruction \u2265 ${SN.OBSTRUCTION_DOMINATES_DB} dB` +
+        (Array.from({ length: m.S }, (_, k) => m.links.offsets[k + 1] - m.links.offsets[k]).some((n) => n > SN.THIN_LINKS_ABOVE)
+          ? `; in a snapshot of more than ${SN.THIN_LINKS_ABOVE} links all are 1 px wide (up ones opaque, down ones faint; bridges thick).` : ".")
       : "This run has no link_snapshots rows: the link, route and connectivity layers are off.";
   }
   charts() {
@@ -102,6 +104,7 @@ SN.App = class {
     if (this.focus && this.focus.keyboard) this.details(this.focus, 20, 20);
     this.frameTimes.push(performance.now() - t0);
     if (this.frameTimes.length > 600) this.frameTimes.shift();
+    this.drawCount = (this.drawCount || 0) + 1;
   }
   now() {
     const s = this.stats, m = this.model, k = s.snapshot;
@@ -176,7 +179,7 @@ SN.App = class {
   // interval between requestAnimationFrame callbacks.
   measure(frames) {
     return new Promise((resolve) => {
-      const draws0 = this.frameTimes.length;
+      const draws0 = this.drawCount || 0;
       const stamps = [];
       this.seek(0); this.play();
       const loop = (ts) => {
@@ -184,11 +187,14 @@ SN.App = class {
         if (!this.playing) this.play();
         if (stamps.length <= frames) { requestAnimationFrame(loop); return; }
         this.pause();
-        const draws = this.frameTimes.slice(draws0);
+        // The draws since the start (frameTimes keeps the last 600).
+        const draws = this.frameTimes.slice(-Math.min(this.frameTimes.length, this.drawCount - draws0));
         const gaps = stamps.slice(1).map((s, n) => s - stamps[n]);
+        const q = (v, f) => { const s = [...v].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(f * s.length))]; };
         resolve({ frames: gaps.length, mean_interval_ms: gaps.reduce((a, b) => a + b, 0) / gaps.length,
+          median_interval_ms: q(gaps, 0.5), p90_interval_ms: q(gaps, 0.9),
           mean_draw_ms: draws.reduce((a, b) => a + b, 0) / Math.max(1, draws.length),
-          max_draw_ms: Math.max(...draws), draws: draws.length });
+          median_draw_ms: q(draws, 0.5), max_draw_ms: Math.max(...draws), draws: draws.length });
       };
       requestAnimationFrame(loop);
     });
