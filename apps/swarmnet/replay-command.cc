@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -24,6 +25,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -206,10 +208,114 @@ std::string ParamValue(const RunRecord& r, const std::string& name) {
   return "";
 }
 
+// Rows with a snapshot, x and y (trajectories, threat_snapshots) as the
+// Int32 [S][M][2] grid of centimetres the page reads; `slot` gives a row's
+// index in 0..M-1 (its node or threat); rows outside the grid are skipped,
+// slots without a row are kNoPosition.
+template <typename Row, typename Slot>
+std::vector<int32_t> PositionGrid(const std::vector<Row>& rows, size_t S, size_t M, Slot slot) {
+  std::vector<int32_t> grid(S * M * 2, kNoPosition);
+  for (const Row& p : rows) {
+    const auto i = slot(p);
+    if (p.snapshot < 0 || static_cast<size_t>(p.snapshot) >= S || i < 0 ||
+        static_cast<size_t>(i) >= M)
+      continue;
+    const size_t at = (static_cast<size_t>(p.snapshot) * M + static_cast<size_t>(i)) * 2;
+    grid[at] = Centimetres(p.x);
+    grid[at + 1] = Centimetres(p.y);
+  }
+  return grid;
+}
+
+// One link_snapshots row, in (snapshot, a, b) order.
+struct LinkRow {
+  int64_t a = 0, b = 0;
+  // success a->b, b->a, SNR a->b, b->a, path loss, obstruction (NaN = NULL)
+  std::array<double, 6> values{};
+  uint8_t flags = 0;  // bit 0 linked, bit 1 bridge
+};
+
+void PutVarint(std::vector<uint8_t>& out, uint64_t v) {
+  for (; v >= 128; v >>= 7) out.push_back(static_cast<uint8_t>((v & 127) | 128));
+  out.push_back(static_cast<uint8_t>(v));
+}
+
+// The links as one byte stream (docs/VIEWER.md, "The page's data"): per
+// row, in (snapshot, a, b) order, the pair id a * id_base + b as a LEB128
+// varint of its difference to the previous row's (0 at each snapshot's
+// start: the first row's id plus one), a flags byte, then the six values
+// quantised to 8 bits on their own range in the run (q = round((v - min) /
+// step), step = (max - min) / 254, 255 = NULL), leaving out success b->a
+// and SNR b->a when they equal a->b's (flags bits 2, 3) and an obstruction
+// of quantum 0 (bit 4).
+json EncodeLinks(const std::vector<LinkRow>& rows, const std::vector<int32_t>& per_snapshot) {
+  int64_t id_base = 1;
+  bool valid_ids = true;
+  for (const LinkRow& r : rows) {
+    id_base = std::max({id_base, r.a + 1, r.b + 1});
+    valid_ids = valid_ids && r.a >= 0 && r.b >= 0;
+  }
+  // Exact in a JavaScript number (2^53) for any id below 2^26.
+  if (!valid_ids || id_base >= (int64_t{1} << 26))
+    throw std::runtime_error("link_snapshots: node ids outside 0 .. 2^26 - 1");
+  std::array<double, 6> lo, step;
+  for (size_t c = 0; c < 6; ++c) {
+    double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+    for (const LinkRow& r : rows) {
+      if (std::isfinite(r.values[c])) {
+        mn = std::min(mn, r.values[c]);
+        mx = std::max(mx, r.values[c]);
+      }
+    }
+    lo[c] = std::isfinite(mn) ? mn : 0.0;
+    step[c] = std::isfinite(mn) && mx > mn ? (mx - mn) / 254.0 : 1.0;
+  }
+  const auto quantum = [&](size_t c, double v) -> uint8_t {
+    if (!std::isfinite(v)) return 255;
+    return static_cast<uint8_t>(std::clamp(std::lround((v - lo[c]) / step[c]), 0L, 254L));
+  };
+  std::vector<uint8_t> stream;
+  stream.reserve(rows.size() * 7);
+  std::vector<int32_t> offsets(per_snapshot.size() + 1, 0);
+  for (size_t k = 0; k < per_snapshot.size(); ++k) offsets[k + 1] = offsets[k] + per_snapshot[k];
+  size_t next_snapshot = 0;
+  int64_t prev = -1;
+  for (size_t l = 0; l < rows.size(); ++l) {
+    while (next_snapshot < per_snapshot.size() &&
+           l == static_cast<size_t>(offsets[next_snapshot])) {
+      prev = -1;
+      ++next_snapshot;
+    }
+    const LinkRow& r = rows[l];
+    const int64_t id = r.a * id_base + r.b;
+    PutVarint(stream, static_cast<uint64_t>(id - prev));
+    prev = id;
+    std::array<uint8_t, 6> qv;
+    for (size_t c = 0; c < 6; ++c) qv[c] = quantum(c, r.values[c]);
+    const bool same_success = qv[1] == qv[0], same_snr = qv[3] == qv[2],
+               no_obstruction = qv[5] == 0;
+    stream.push_back(static_cast<uint8_t>(r.flags | (same_success ? 4 : 0) | (same_snr ? 8 : 0) |
+                                          (no_obstruction ? 16 : 0)));
+    stream.push_back(qv[0]);
+    if (!same_success) stream.push_back(qv[1]);
+    stream.push_back(qv[2]);
+    if (!same_snr) stream.push_back(qv[3]);
+    stream.push_back(qv[4]);
+    if (!no_obstruction) stream.push_back(qv[5]);
+  }
+  json lo_json = json::array(), step_json = json::array();
+  for (size_t c = 0; c < 6; ++c) {
+    lo_json.push_back(lo[c]);
+    step_json.push_back(step[c]);
+  }
+  return {{"count", rows.size()},      {"offsets", Encode(offsets)},   {"id_base", id_base},
+          {"min", std::move(lo_json)}, {"step", std::move(step_json)}, {"stream", Encode(stream)}};
+}
+
 // Everything the page shows of run `run_id`, as one JSON document.
 json RunData(results::ResultsDb& db, int64_t run_id, const RunRecord& r) {
   json d;
-  d["format"] = 1;
+  d["format"] = 2;
   d["run"] = {{"run_id", run_id},
               {"scenario", r.scenario},
               {"algorithm", r.algorithm},
@@ -231,14 +337,13 @@ json RunData(results::ResultsDb& db, int64_t run_id, const RunRecord& r) {
   }
   const auto S = static_cast<size_t>(snapshots), N = static_cast<size_t>(vehicles);
   std::vector<double> times(S, std::numeric_limits<double>::quiet_NaN());
-  std::vector<int32_t> pos(S * N * 2, kNoPosition);
+  const std::vector<int32_t> pos =
+      PositionGrid(r.trajectories, S, N, [](const auto& p) { return p.node; });
   std::vector<uint8_t> alive(S * N, 0);
   for (const auto& p : r.trajectories) {
     if (p.node < 0 || p.snapshot < 0) continue;
     const size_t k = static_cast<size_t>(p.snapshot), i = static_cast<size_t>(p.node);
     times[k] = p.t_s;
-    pos[(k * N + i) * 2] = Centimetres(p.x);
-    pos[(k * N + i) * 2 + 1] = Centimetres(p.y);
     alive[k * N + i] = p.alive ? 1 : 0;
   }
   json t = json::array();
@@ -289,15 +394,9 @@ json RunData(results::ResultsDb& db, int64_t run_id, const RunRecord& r) {
   for (const auto& p : r.threat_snapshots) threats = std::max(threats, p.threat + 1);
   if (threats > 0) {
     const auto M = static_cast<size_t>(threats);
-    std::vector<int32_t> tp(S * M * 2, kNoPosition);
-    for (const auto& p : r.threat_snapshots) {
-      if (p.snapshot < 0 || static_cast<size_t>(p.snapshot) >= S || p.threat < 0) continue;
-      const size_t at = (static_cast<size_t>(p.snapshot) * M + static_cast<size_t>(p.threat)) * 2;
-      tp[at] = Centimetres(p.x);
-      tp[at + 1] = Centimetres(p.y);
-    }
     d["threats"] = threats;
-    d["threat_positions_cm"] = Encode(tp);
+    d["threat_positions_cm"] =
+        Encode(PositionGrid(r.threat_snapshots, S, M, [](const auto& p) { return p.threat; }));
   }
 
   // --- knowledge under Algorithm 2 (schema 3) ---
@@ -343,39 +442,20 @@ json RunData(results::ResultsDb& db, int64_t run_id, const RunRecord& r) {
                       "path_loss_db, obstruction_db, linked, bridge FROM link_snapshots "
                       "WHERE run_id = ?1 ORDER BY snapshot, a, b");
     q.Bind(1, run_id);
-    std::vector<int32_t> offsets(S + 1, 0), ab;
-    std::vector<int16_t> values;
-    std::vector<uint8_t> flags;
     std::vector<int32_t> per_snapshot(S, 0);
+    std::vector<LinkRow> rows;
     while (q.Step()) {
       const int64_t k = q.Int64(0);
       if (k < 0 || static_cast<size_t>(k) >= S) continue;
       ++per_snapshot[static_cast<size_t>(k)];
-      ab.push_back(static_cast<int32_t>(q.Int64(1)));
-      ab.push_back(static_cast<int32_t>(q.Int64(2)));
-      // Int16: success rates in 1e-4, dB in 0.01 dB (within +-327 dB), the
-      // smallest Int16 for NULL; the page turns them back into numbers.
-      for (int col = 3; col <= 8; ++col) {
-        const double v = q.Real(col), scale = col <= 4 ? 1e4 : 1e2;
-        values.push_back(std::isfinite(v) ? static_cast<int16_t>(
-                                                std::clamp(std::lround(v * scale), -32767L, 32767L))
-                                          : int16_t{-32768});
-      }
+      LinkRow row{q.Int64(1), q.Int64(2), {}, 0};
+      for (int col = 3; col <= 8; ++col) row.values[static_cast<size_t>(col - 3)] = q.Real(col);
       const bool linked = !q.IsNull(9) && q.Int64(9) != 0;
       const bool bridge = !q.IsNull(10) && q.Int64(10) != 0;
-      flags.push_back(static_cast<uint8_t>((linked ? 1 : 0) | (bridge ? 2 : 0)));
+      row.flags = static_cast<uint8_t>((linked ? 1 : 0) | (bridge ? 2 : 0));
+      rows.push_back(row);
     }
-    for (size_t k = 0; k < S; ++k) offsets[k + 1] = offsets[k] + per_snapshot[k];
-    if (!flags.empty()) {
-      // Node ids as Uint16 when they all fit (every swarm so far), else Int32.
-      const bool narrow =
-          std::all_of(ab.begin(), ab.end(), [](int32_t v) { return v >= 0 && v < 65536; });
-      std::vector<uint16_t> ab16;
-      if (narrow) ab16.assign(ab.begin(), ab.end());
-      d["links"] = {{"count", flags.size()},       {"offsets", Encode(offsets)},
-                    {"ab_bits", narrow ? 16 : 32}, {"ab", narrow ? Encode(ab16) : Encode(ab)},
-                    {"values", Encode(values)},    {"flags", Encode(flags)}};
-    }
+    if (!rows.empty()) d["links"] = EncodeLinks(rows, per_snapshot);
   }
   if (HasTable(db, "connectivity")) {
     SqliteStatement q(c,

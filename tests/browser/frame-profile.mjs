@@ -27,6 +27,28 @@ const page_file = args[0];
 const opt = (name, dflt) => { const i = args.indexOf("--" + name); return i < 0 ? dflt : args[i + 1]; };
 const frames = Number(opt("frames", "120"));
 
+// In the page: play from the start for n animation frames, timing each
+// draw (script only) and the intervals between requestAnimationFrame
+// callbacks. Self-contained (it wraps the app's draw), so it measures a page
+// of any version of the viewer the same way.
+const playFrames = (n) => new Promise((resolve) => {
+  const a = window.swarmnetViewer.app, draw = a.draw, draws = [], stamps = [];
+  a.draw = function () { const t0 = performance.now(); draw.call(a); draws.push(performance.now() - t0); };
+  a.seek(0); a.play();
+  const loop = (ts) => {
+    stamps.push(ts);
+    if (!a.playing) a.play();
+    if (stamps.length <= n) { requestAnimationFrame(loop); return; }
+    a.pause(); a.draw = draw;
+    const gaps = stamps.slice(1).map((s, j) => s - stamps[j]);
+    const q = (v, f) => { const s = [...v].sort((x, y) => x - y); return s[Math.min(s.length - 1, Math.floor(f * s.length))]; };
+    const mean = (v) => v.reduce((x, y) => x + y, 0) / Math.max(1, v.length);
+    resolve({ frames: gaps.length, draws: draws.length, mean_interval_ms: mean(gaps), median_interval_ms: q(gaps, 0.5),
+      p90_interval_ms: q(gaps, 0.9), mean_draw_ms: mean(draws), median_draw_ms: q(draws, 0.5), max_draw_ms: Math.max(...draws) });
+  };
+  requestAnimationFrame(loop);
+});
+
 const browser = await chromium.launch({
   executablePath: "/usr/bin/chromium",
   args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"],
@@ -41,7 +63,9 @@ const configs = [
   ["all layers again", {}],
 ];
 const out = { page: path.basename(page_file), page_bytes: statSync(page_file).size, frames,
-  label: opt("label", ""), load_average_1min: [], chromium: browser.version(), configs: [] };
+  label: opt("label", ""), measured_at: new Date().toISOString(),
+  machine: `${os.cpus()[0].model}, ${os.cpus().length} cores, ${os.hostname()}`,
+  viewport: "1280 x 800", load_average_1min: [], chromium: browser.version(), configs: [] };
 try {
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   const page = await context.newPage();
@@ -50,7 +74,7 @@ try {
   await page.goto(pathToFileURL(path.resolve(page_file)).href);
   await page.waitForFunction(() => window.swarmnetViewer && window.swarmnetViewer.stats, null, { timeout: 60000 });
   // Warm-up (the first frames compile the script and build the static layer).
-  await page.evaluate(() => window.swarmnetViewer.measure(30));
+  await page.evaluate(playFrames, 30);
   const metrics = async () => Object.fromEntries((await cdp.send("Performance.getMetrics")).metrics.map((m) => [m.name, m.value]));
   for (const [name, off] of configs) {
     out.load_average_1min.push(os.loadavg()[0]);
@@ -60,7 +84,7 @@ try {
       Object.assign(a.layers, a.savedLayers, o);
     }, off);
     const m0 = await metrics();
-    const played = await page.evaluate((n) => window.swarmnetViewer.measure(n), frames);
+    const played = await page.evaluate(playFrames, frames);
     const m1 = await metrics();
     const m2 = await metrics();
     const flushed = await page.evaluate(() => {

@@ -2,19 +2,23 @@
 // chromium package) driven by playwright-core (docs/VIEWER.md):
 //
 //   node replay-test.mjs PAGE.html --vehicles N --obstacles N --threats N
-//        [--links yes|no [--routes no]] [--relays N] [--screenshot FILE.png] [--measure FRAMES]
+//        [--links yes|no [--routes no] [--link-rows FILE]] [--relays N] [--screenshot FILE.png]
+//        [--relay-requests N] [--measure FRAMES]
 //
 // Checks that the page loads with no console errors, draws the expected
 // numbers of vehicles, obstacles and threats, that play advances time, the
 // slider seeks, the step button and the arrow keys step one snapshot,
 // hovering a vehicle shows its details, and that the link/route layers are
-// drawn (--links yes) or shown as absent (--links no); --relays N that N
-// AVs, request marks and a dispatch are drawn (0: the layer is absent). --measure plays
+// drawn (--links yes; with --link-rows, that the page decodes those
+// link_snapshots rows within the quantisation) or shown as absent (--links no); --relays N that N
+// AVs, request marks and a dispatch are drawn and the panel's relay chart
+// counts --relay-requests requests (0: the layer and the chart are absent). --measure plays
 // FRAMES animation frames and prints the frame times as JSON. Exit 0 when
 // every check passes, 1 otherwise (each failure printed).
 import { chromium } from "playwright-core";
 import { pathToFileURL } from "node:url";
 import path from "node:path";
+import { readFileSync } from "node:fs";
 
 const args = process.argv.slice(2);
 const page_file = args[0];
@@ -115,6 +119,32 @@ try {
     check(drawn.links > 0, `links drawn (up to ${drawn.links} in a snapshot)`);
     if (routes) check(drawn.routes > 0, `routes drawn (up to ${drawn.routes} in a snapshot)`);
     else check(boxes.routes, "a run without flows has the route layer marked absent");
+    // --link-rows FILE: link_snapshots rows (sqlite3's "|"-separated
+    // snapshot, a, b, the six values, linked, bridge; NULL empty) the page's
+    // decoded links must hold, each value within half its column's
+    // quantisation step (docs/VIEWER.md, "The page's data").
+    if (opt("link-rows")) {
+      const rows = readFileSync(opt("link-rows"), "utf8").trim().split("\n").map((l) => l.split("|"));
+      const bad = await page.evaluate((rows) => {
+        const m = window.swarmnetViewer.model, L = m.links, out = [];
+        for (const r of rows) {
+          const [k, a, b] = r.slice(0, 3).map(Number);
+          let l = L.offsets[k];
+          while (l < L.offsets[k + 1] && !(L.ab[2 * l] === a && L.ab[2 * l + 1] === b)) l++;
+          if (l >= L.offsets[k + 1]) { out.push(`snapshot ${k} link ${a}-${b} missing`); continue; }
+          for (let c = 0; c < 6; c++) {
+            const want = r[3 + c] === "" ? NaN : Number(r[3 + c]), got = L.values[6 * l + c];
+            const ok = Number.isNaN(want) ? Number.isNaN(got) : Math.abs(got - want) <= L.step[c] / 2 + 1e-4;
+            if (!ok) out.push(`snapshot ${k} link ${a}-${b} column ${c}: ${got}, stored ${want} (step ${L.step[c]})`);
+          }
+          const flags = (r[9] === "1" ? 1 : 0) | (r[10] === "1" ? 2 : 0);
+          if (L.flags[l] !== flags) out.push(`snapshot ${k} link ${a}-${b}: flags ${L.flags[l]}, stored ${flags}`);
+        }
+        return out;
+      }, rows);
+      check(rows.length > 0 && bad.length === 0,
+        `${rows.length} link rows decode within half a step of the database${bad.length ? ": " + bad.slice(0, 5).join("; ") : ""}`);
+    }
   } else {
     check(boxes.links && boxes.routes, "without link_snapshots the link and route layers are marked absent");
   }
@@ -123,10 +153,21 @@ try {
   const relays = opt("relays");
   if (relays !== undefined) {
     const absent = await page.evaluate(() => document.getElementById("layer-relays").disabled);
+    const chart = await page.evaluate(() => ({ series: window.swarmnetViewer.app.relayChart.series.map((x) => x.values),
+      legend: document.getElementById("legend-relays").textContent }));
     if (Number(relays) === 0) {
       check(absent, "without relay_nodes the relay layer is marked absent");
+      check(chart.series.length === 0 && chart.legend.includes("no relay_nodes"), `without relay_nodes the relay chart says so: "${chart.legend}"`);
     } else {
       check(!absent, "the relay layer is available");
+      // The panel's chart: requests per snapshot add up to the database's
+      // (--relay-requests: relay_events requests up to the last snapshot),
+      // and some AV is dispatched at some snapshot.
+      const want = Number(opt("relay-requests", "-1"));
+      const sum = chart.series.length === 2 ? chart.series[0].reduce((a, b) => a + b, 0) : -1;
+      const most = chart.series.length === 2 ? Math.max(...chart.series[1]) : -1;
+      check(sum === want && want > 0, `the relay chart's requests per snapshot add up to ${sum}, expected ${want}`);
+      check(most >= 1 && most <= Number(relays), `the relay chart shows up to ${most} AVs dispatched (of ${relays})`);
       const seen = { relays: 0, requests: 0, retransmissions: 0, dispatched: 0, at: -1 };
       for (let k = 0; k < S; k++) {
         const s = await page.evaluate((kk) => window.swarmnetViewer.seek(kk), k);

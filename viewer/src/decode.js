@@ -49,19 +49,7 @@ SN.decode = function (d) {
     m.known = SN.int32Of(d.knowledge_known);
     m.ages = SN.float32Of(d.knowledge_age_s);
   }
-  if (d.links) {
-    const L = d.links;
-    // values: Int16 per link: success a->b, b->a in 1e-4; SNR a->b, b->a,
-    // path loss, obstruction in 0.01 dB; the smallest Int16 is NULL.
-    const q = new Int16Array(SN.bytesOf(L.values).buffer), values = new Float32Array(q.length);
-    for (let j = 0; j < q.length; j++) values[j] = q[j] === -32768 ? NaN : q[j] / (j % 6 < 2 ? 1e4 : 1e2);
-    m.links = {
-      count: L.count, offsets: SN.int32Of(L.offsets),
-      ab: L.ab_bits === 16 ? new Uint16Array(SN.bytesOf(L.ab).buffer) : SN.int32Of(L.ab),
-      values, flags: SN.bytesOf(L.flags),
-    };
-    if (m.links.flags.length !== L.count || values.length !== 6 * L.count) throw new Error("links: sizes disagree with count");
-  }
+  if (d.links) m.links = SN.decodeLinks(d.links);
   m.connectivity = d.connectivity || null;
   m.articulation = d.articulation_points || null;
   if (d.routes) {
@@ -154,3 +142,34 @@ SN.linkAt = function (m, l) {
 // A link is drawn dashed red when the Fresnel obstruction term is at least
 // this many dB (docs/VIEWER.md: "obstruction-dominated").
 SN.OBSTRUCTION_DOMINATES_DB = 6;
+
+// The links' byte stream (apps/swarmnet/replay-command.cc, EncodeLinks;
+// docs/VIEWER.md) into per-row arrays: ab (node ids a, b), values (6 per
+// row: success a->b, b->a, SNR a->b, b->a, path loss, obstruction; NaN =
+// NULL; each within half its column's step of the stored value), flags
+// (bit 0 linked, bit 1 bridge).
+SN.decodeLinks = function (L) {
+  const bytes = SN.bytesOf(L.stream), offsets = SN.int32Of(L.offsets), n = L.count, base = L.id_base;
+  const ab = base <= 65536 ? new Uint16Array(2 * n) : new Int32Array(2 * n);
+  const values = new Float32Array(6 * n), flags = new Uint8Array(n);
+  const value = (c, q) => (q === 255 ? NaN : L.min[c] + q * L.step[c]);
+  let at = 0, k = 0, id = -1;
+  for (let l = 0; l < n; l++) {
+    while (k < offsets.length - 1 && l === offsets[k]) { id = -1; k++; }
+    let delta = 0, scale = 1, byte;
+    do { byte = bytes[at++]; delta += (byte & 127) * scale; scale *= 128; } while (byte & 128);
+    id += delta;
+    const b = id % base;
+    ab[2 * l] = (id - b) / base; ab[2 * l + 1] = b;
+    const f = bytes[at++], v = 6 * l;
+    flags[l] = f & 3;
+    values[v] = value(0, bytes[at++]);
+    values[v + 1] = f & 4 ? values[v] : value(1, bytes[at++]);
+    values[v + 2] = value(2, bytes[at++]);
+    values[v + 3] = f & 8 ? values[v + 2] : value(3, bytes[at++]);
+    values[v + 4] = value(4, bytes[at++]);
+    values[v + 5] = f & 16 ? value(5, 0) : value(5, bytes[at++]);
+  }
+  if (at !== bytes.length) throw new Error(`links: ${bytes.length} bytes, ${at} read for ${n} rows`);
+  return { count: n, offsets, ab, values, flags, step: L.step };
+};

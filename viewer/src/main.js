@@ -50,7 +50,19 @@ SN.App = class {
     this.connectivity = new SN.Chart(connCanvas, m.times, conn, ["", ""]);
     SN.legend(document.getElementById("legend-connectivity"), conn);
     if (!m.connectivity) document.getElementById("legend-connectivity").textContent = "This run has no connectivity rows.";
-    for (const chart of [this.throughput, this.connectivity]) {
+    // Aerial relays (relay_events): requests in each snapshot's interval
+    // (t_{k-1}, t_k], and how many AVs are dispatched at t_k.
+    const rel = [];
+    if (m.relays) {
+      rel.push({ label: "requests in the snapshot", colour: "#e6a800", axis: 0, step: true,
+        values: m.times.map((t, k) => m.relays.events.filter((e) => e.kind === "request" && e.t <= t && (k === 0 || e.t > m.times[k - 1])).length) });
+      rel.push({ label: "AVs dispatched", colour: "#6a3d9a", axis: 1, step: true, dash: [4, 3],
+        values: m.times.map((t) => SN.relayState(m, t).dispatched) });
+    }
+    this.relayChart = new SN.Chart(document.getElementById("chart-relays"), m.times, rel, ["", ""]);
+    SN.legend(document.getElementById("legend-relays"), rel);
+    if (!m.relays) document.getElementById("legend-relays").textContent = "This run has no relay_nodes rows.";
+    for (const chart of [this.throughput, this.connectivity, this.relayChart]) {
       const seek = (e) => { this.pause(); this.seek(chart.snapshotAt(e.offsetX)); };
       chart.canvas.addEventListener("pointerdown", (e) => { seek(e); chart.canvas.setPointerCapture(e.pointerId); });
       chart.canvas.addEventListener("pointermove", (e) => { if (e.buttons) seek(e); });
@@ -62,7 +74,7 @@ SN.App = class {
     this.canvas.height = Math.max(1, Math.round(r.height * dpr));
     this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     this.view.resize(r.width, r.height);
-    this.throughput.resize(); this.connectivity.resize();
+    this.throughput.resize(); this.connectivity.resize(); this.relayChart.resize();
     this.requestDraw();
   }
   play() { if (this.cursor >= this.model.S - 1) this.cursor = 0; this.playing = true; this.requestDraw(); }
@@ -99,6 +111,7 @@ SN.App = class {
     this.stats = SN.drawFrame(this.ctx, this.model, this.view, this.cursor, this.layers, this.focus);
     this.throughput.draw(this.cursor);
     this.connectivity.draw(this.cursor);
+    this.relayChart.draw(this.cursor);
     this.controls.update(this.cursor, this.stats.t);
     this.now();
     if (this.focus && this.focus.keyboard) this.details(this.focus, 20, 20);
