@@ -242,12 +242,13 @@ void PutVarint(std::vector<uint8_t>& out, uint64_t v) {
 
 // The links as one byte stream (docs/VIEWER.md, "The page's data"): per
 // row, in (snapshot, a, b) order, the pair id a * id_base + b as a LEB128
-// varint of its difference to the previous row's (0 at each snapshot's
-// start: the first row's id plus one), a flags byte, then the six values
+// varint of its difference to the previous row's (at each snapshot's start
+// the previous id counts as -1), a flags byte, then the six values
 // quantised to 8 bits on their own range in the run (q = round((v - min) /
 // step), step = (max - min) / 254, 255 = NULL), leaving out success b->a
 // and SNR b->a when they equal a->b's (flags bits 2, 3) and an obstruction
-// of quantum 0 (bit 4).
+// of quantum 0 (bit 4); a row whose flags and quantised values are those of
+// the same pair one snapshot earlier is its id and the flags byte 32 only.
 json EncodeLinks(const std::vector<LinkRow>& rows, const std::vector<int32_t>& per_snapshot) {
   int64_t id_base = 1;
   bool valid_ids = true;
@@ -278,30 +279,45 @@ json EncodeLinks(const std::vector<LinkRow>& rows, const std::vector<int32_t>& p
   stream.reserve(rows.size() * 7);
   std::vector<int32_t> offsets(per_snapshot.size() + 1, 0);
   for (size_t k = 0; k < per_snapshot.size(); ++k) offsets[k + 1] = offsets[k] + per_snapshot[k];
-  size_t next_snapshot = 0;
-  int64_t prev = -1;
+  // Each row quantised, to compare with the same pair one snapshot earlier.
+  struct Quantised {
+    int64_t id;
+    uint8_t flags;
+    std::array<uint8_t, 6> q;
+  };
+  std::vector<Quantised> quantised(rows.size());
   for (size_t l = 0; l < rows.size(); ++l) {
-    while (next_snapshot < per_snapshot.size() &&
-           l == static_cast<size_t>(offsets[next_snapshot])) {
-      prev = -1;
-      ++next_snapshot;
+    quantised[l].id = rows[l].a * id_base + rows[l].b;
+    quantised[l].flags = rows[l].flags;
+    for (size_t c = 0; c < 6; ++c) quantised[l].q[c] = quantum(c, rows[l].values[c]);
+  }
+  for (size_t k = 0; k < per_snapshot.size(); ++k) {
+    int64_t prev = -1;
+    // The previous snapshot's rows, walked along in id order.
+    size_t j = k > 0 ? static_cast<size_t>(offsets[k - 1]) : 0;
+    const size_t j_end = k > 0 ? static_cast<size_t>(offsets[k]) : 0;
+    for (size_t l = static_cast<size_t>(offsets[k]); l < static_cast<size_t>(offsets[k + 1]); ++l) {
+      const Quantised& r = quantised[l];
+      PutVarint(stream, static_cast<uint64_t>(r.id - prev));
+      prev = r.id;
+      while (j < j_end && quantised[j].id < r.id) ++j;
+      if (j < j_end && quantised[j].id == r.id && quantised[j].flags == r.flags &&
+          quantised[j].q == r.q) {
+        stream.push_back(static_cast<uint8_t>(32));  // as one snapshot earlier
+        continue;
+      }
+      const auto& qv = r.q;
+      const bool same_success = qv[1] == qv[0], same_snr = qv[3] == qv[2],
+                 no_obstruction = qv[5] == 0;
+      stream.push_back(static_cast<uint8_t>(r.flags | (same_success ? 4 : 0) | (same_snr ? 8 : 0) |
+                                            (no_obstruction ? 16 : 0)));
+      stream.push_back(qv[0]);
+      if (!same_success) stream.push_back(qv[1]);
+      stream.push_back(qv[2]);
+      if (!same_snr) stream.push_back(qv[3]);
+      stream.push_back(qv[4]);
+      if (!no_obstruction) stream.push_back(qv[5]);
     }
-    const LinkRow& r = rows[l];
-    const int64_t id = r.a * id_base + r.b;
-    PutVarint(stream, static_cast<uint64_t>(id - prev));
-    prev = id;
-    std::array<uint8_t, 6> qv;
-    for (size_t c = 0; c < 6; ++c) qv[c] = quantum(c, r.values[c]);
-    const bool same_success = qv[1] == qv[0], same_snr = qv[3] == qv[2],
-               no_obstruction = qv[5] == 0;
-    stream.push_back(static_cast<uint8_t>(r.flags | (same_success ? 4 : 0) | (same_snr ? 8 : 0) |
-                                          (no_obstruction ? 16 : 0)));
-    stream.push_back(qv[0]);
-    if (!same_success) stream.push_back(qv[1]);
-    stream.push_back(qv[2]);
-    if (!same_snr) stream.push_back(qv[3]);
-    stream.push_back(qv[4]);
-    if (!no_obstruction) stream.push_back(qv[5]);
   }
   json lo_json = json::array(), step_json = json::array();
   for (size_t c = 0; c < 6; ++c) {

@@ -153,15 +153,23 @@ SN.decodeLinks = function (L) {
   const ab = base <= 65536 ? new Uint16Array(2 * n) : new Int32Array(2 * n);
   const values = new Float32Array(6 * n), flags = new Uint8Array(n);
   const value = (c, q) => (q === 255 ? NaN : L.min[c] + q * L.step[c]);
-  let at = 0, k = 0, id = -1;
+  let at = 0, k = 0, id = -1, j = 0, jEnd = 0;
   for (let l = 0; l < n; l++) {
-    while (k < offsets.length - 1 && l === offsets[k]) { id = -1; k++; }
+    // A new snapshot: ids restart; the previous snapshot's rows are j..jEnd-1.
+    while (k < offsets.length - 1 && l === offsets[k]) { id = -1; j = k > 0 ? offsets[k - 1] : 0; jEnd = l; k++; }
     let delta = 0, scale = 1, byte;
     do { byte = bytes[at++]; delta += (byte & 127) * scale; scale *= 128; } while (byte & 128);
     id += delta;
     const b = id % base;
     ab[2 * l] = (id - b) / base; ab[2 * l + 1] = b;
     const f = bytes[at++], v = 6 * l;
+    if (f & 32) {  // as the same pair one snapshot earlier
+      while (j < jEnd && ab[2 * j] * base + ab[2 * j + 1] < id) j++;
+      if (j >= jEnd || ab[2 * j] * base + ab[2 * j + 1] !== id) throw new Error(`links: row ${l} refers to a pair the snapshot before lacks`);
+      flags[l] = flags[j];
+      for (let c = 0; c < 6; c++) values[v + c] = values[6 * j + c];
+      continue;
+    }
     flags[l] = f & 3;
     values[v] = value(0, bytes[at++]);
     values[v + 1] = f & 4 ? values[v] : value(1, bytes[at++]);
