@@ -131,8 +131,8 @@ print(f"mean draw {m['mean_draw_ms']:.1f} ms, worst {m['max_draw_ms']:.1f} ms, "
       f"load average {p['load_average_1min'][0]:.1f}")
 # Regression guards, not performance claims: the script's own time, the
 # median interval, and the renderer's CPU time per frame (which the
-# machine's load does not inflate; 210-240 ms before the frame was made
-# cheap, about 30 ms after).
+# machine's load does not inflate; 180-260 ms before the frame was made
+# cheap, 26-39 ms after: docs/VIEWER.md, "Frame times").
 ok = m["mean_draw_ms"] < 250 and m["median_interval_ms"] < 250 and cpu < 100
 sys.exit(0 if ok else 1)
 PY
