@@ -30,7 +30,9 @@ SN.App = class {
     const key = document.getElementById("link-key");
     key.innerHTML = m.links
       ? `Links: colour = worse direction's frame success (red 0 \u2026 green 1), thick = up, ` +
-        `thicker = bridge, <span style="color:#d62728">dashed red</span> = Fresnel obstruction \u2265 ${SN.OBSTRUCTION_DOMINATES_DB} dB.`
+        `thicker = bridge, <span style="color:#d62728">dashed red</span> = Fresnel obstruction \u2265 ${SN.OBSTRUCTION_DOMINATES_DB} dB` +
+        (Array.from({ length: m.S }, (_, k) => m.links.offsets[k + 1] - m.links.offsets[k]).some((n) => n > SN.THIN_LINKS_ABOVE)
+          ? `; in a snapshot of more than ${SN.THIN_LINKS_ABOVE} links all are 1 px wide (up ones opaque, down ones faint; bridges thick).` : ".")
       : "This run has no link_snapshots rows: the link, route and connectivity layers are off.";
   }
   charts() {
@@ -48,7 +50,19 @@ SN.App = class {
     this.connectivity = new SN.Chart(connCanvas, m.times, conn, ["", ""]);
     SN.legend(document.getElementById("legend-connectivity"), conn);
     if (!m.connectivity) document.getElementById("legend-connectivity").textContent = "This run has no connectivity rows.";
-    for (const chart of [this.throughput, this.connectivity]) {
+    // Aerial relays (relay_events): requests in each snapshot's interval
+    // (t_{k-1}, t_k], and how many AVs are dispatched at t_k.
+    const rel = [];
+    if (m.relays) {
+      rel.push({ label: "requests in the snapshot", colour: "#e6a800", axis: 0, step: true,
+        values: m.times.map((t, k) => m.relays.events.filter((e) => e.kind === "request" && e.t <= t && (k === 0 || e.t > m.times[k - 1])).length) });
+      rel.push({ label: "AVs dispatched", colour: "#6a3d9a", axis: 1, step: true, dash: [4, 3],
+        values: m.times.map((t) => SN.relayState(m, t).dispatched) });
+    }
+    this.relayChart = new SN.Chart(document.getElementById("chart-relays"), m.times, rel, ["", ""]);
+    SN.legend(document.getElementById("legend-relays"), rel);
+    if (!m.relays) document.getElementById("legend-relays").textContent = "This run has no relay_nodes rows.";
+    for (const chart of [this.throughput, this.connectivity, this.relayChart]) {
       const seek = (e) => { this.pause(); this.seek(chart.snapshotAt(e.offsetX)); };
       chart.canvas.addEventListener("pointerdown", (e) => { seek(e); chart.canvas.setPointerCapture(e.pointerId); });
       chart.canvas.addEventListener("pointermove", (e) => { if (e.buttons) seek(e); });
@@ -60,7 +74,7 @@ SN.App = class {
     this.canvas.height = Math.max(1, Math.round(r.height * dpr));
     this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     this.view.resize(r.width, r.height);
-    this.throughput.resize(); this.connectivity.resize();
+    this.throughput.resize(); this.connectivity.resize(); this.relayChart.resize();
     this.requestDraw();
   }
   play() { if (this.cursor >= this.model.S - 1) this.cursor = 0; this.playing = true; this.requestDraw(); }
@@ -97,11 +111,13 @@ SN.App = class {
     this.stats = SN.drawFrame(this.ctx, this.model, this.view, this.cursor, this.layers, this.focus);
     this.throughput.draw(this.cursor);
     this.connectivity.draw(this.cursor);
+    this.relayChart.draw(this.cursor);
     this.controls.update(this.cursor, this.stats.t);
     this.now();
     if (this.focus && this.focus.keyboard) this.details(this.focus, 20, 20);
     this.frameTimes.push(performance.now() - t0);
     if (this.frameTimes.length > 600) this.frameTimes.shift();
+    this.drawCount = (this.drawCount || 0) + 1;
   }
   now() {
     const s = this.stats, m = this.model, k = s.snapshot;
@@ -176,7 +192,7 @@ SN.App = class {
   // interval between requestAnimationFrame callbacks.
   measure(frames) {
     return new Promise((resolve) => {
-      const draws0 = this.frameTimes.length;
+      const draws0 = this.drawCount || 0;
       const stamps = [];
       this.seek(0); this.play();
       const loop = (ts) => {
@@ -184,11 +200,14 @@ SN.App = class {
         if (!this.playing) this.play();
         if (stamps.length <= frames) { requestAnimationFrame(loop); return; }
         this.pause();
-        const draws = this.frameTimes.slice(draws0);
+        // The draws since the start (frameTimes keeps the last 600).
+        const draws = this.frameTimes.slice(-Math.min(this.frameTimes.length, this.drawCount - draws0));
         const gaps = stamps.slice(1).map((s, n) => s - stamps[n]);
+        const q = (v, f) => { const s = [...v].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(f * s.length))]; };
         resolve({ frames: gaps.length, mean_interval_ms: gaps.reduce((a, b) => a + b, 0) / gaps.length,
+          median_interval_ms: q(gaps, 0.5), p90_interval_ms: q(gaps, 0.9),
           mean_draw_ms: draws.reduce((a, b) => a + b, 0) / Math.max(1, draws.length),
-          max_draw_ms: Math.max(...draws), draws: draws.length });
+          median_draw_ms: q(draws, 0.5), max_draw_ms: Math.max(...draws), draws: draws.length });
       };
       requestAnimationFrame(loop);
     });
