@@ -13,6 +13,9 @@ option(SWARMNET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(SWARMNET_WERROR "Treat compiler warnings as errors" OFF)
 option(SWARMNET_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
 option(SWARMNET_BUILD_TESTS "Build the tests" ON)
+# The model-validation tests (label validation) and scripts/validate's table
+# program; scripts/test's sanitizer pass, which does not run them, leaves them out.
+option(SWARMNET_BUILD_VALIDATION "Build the validation tests (tests/validation/)" ON)
 option(SWARMNET_BUILD_EXAMPLES "Build the example scripts" ON)
 option(SWARMNET_BUILD_APPS "Build the swarmnet command (apps/)" ON)
 # The pending-event set behind Simulation (docs/PERFORMANCE.md, "Event queue:

@@ -188,7 +188,7 @@ if(TARGET swarmnet)
 endif()
 
 # Model validation: simulations against independent analytical references.
-if(SWARMNET_BUILD_EXAMPLES)
+if(SWARMNET_BUILD_EXAMPLES AND SWARMNET_BUILD_VALIDATION)
   add_executable(swarmnet-validation-tests validation/bianchi-validation-test.cc)
   target_link_libraries(swarmnet-validation-tests PRIVATE swarmnet_test_support GTest::gtest
     GTest::gtest_main)
@@ -364,3 +364,24 @@ set_tests_properties(architecture.layering-catches-violation PROPERTIES
   PASS_REGULAR_EXPRESSION "routing/src/reaches-into-wifi.cc")
 set_tests_properties(architecture.layering architecture.layering-catches-violation PROPERTIES
   LABELS architecture)
+
+# Start order: without timing data of its own (a clean clone, as CI has), ctest
+# -j starts tests in descending COST, then in the order they were added, which
+# leaves these long cases (tens of seconds each, a minute and more under the
+# sanitizers) for the end and the other core idle behind them. The figures are
+# rough seconds under ASan (browser: release; docs/PERFORMANCE.md, "Build and
+# test time"); only the order matters. Once a build directory has run ctest,
+# its measured times take over.
+set(swarmnet_test_costs
+  browser.replay-swarm1000=95 docs.examples=90 sweep.kill-random=90 cli.swarmnet-merge=20
+  sweep.kill-resume=18 cli.swarmnet-commands=15 pcap.tshark-decodes-dsr=14
+  install.out-of-tree-script=13 browser.replay-fig2=12 browser.replay-relays=8
+  cli.swarm-scenario=8 bad-input.sweep.product-too-large=6 mpi.sweep=6 mpi.swarmnet-sweep=5)
+foreach(entry IN LISTS swarmnet_test_costs)
+  string(REPLACE "=" ";" entry "${entry}")
+  list(GET entry 0 name)
+  list(GET entry 1 cost)
+  if(TEST ${name})
+    set_tests_properties(${name} PROPERTIES COST ${cost})
+  endif()
+endforeach()

@@ -14,11 +14,11 @@ constexpr size_t kType = 1;
 constexpr size_t kReasons = 2;
 constexpr size_t kVehicle = 4;
 constexpr size_t kSequence = 8;
-constexpr size_t kX = 12;
-constexpr size_t kY = 16;
+constexpr size_t kRelayX = 12;
+constexpr size_t kRelayY = 16;
 constexpr size_t kSent = 20;
 
-int32_t ToMm(double metres) {
+int32_t RelayToMm(double metres) {
   const double mm = std::round(metres * 1000);
   if (!std::isfinite(mm) || mm < std::numeric_limits<int32_t>::min() ||
       mm > std::numeric_limits<int32_t>::max()) {
@@ -37,8 +37,8 @@ Result<RelayMessageView> RelayMessageView::Check(std::span<const uint8_t> bytes)
 uint16_t RelayMessageView::Reasons() const { return LoadBe16(bytes_, kReasons); }
 uint32_t RelayMessageView::Vehicle() const { return LoadBe32(bytes_, kVehicle); }
 uint32_t RelayMessageView::Sequence() const { return LoadBe32(bytes_, kSequence); }
-int32_t RelayMessageView::XMm() const { return static_cast<int32_t>(LoadBe32(bytes_, kX)); }
-int32_t RelayMessageView::YMm() const { return static_cast<int32_t>(LoadBe32(bytes_, kY)); }
+int32_t RelayMessageView::XMm() const { return static_cast<int32_t>(LoadBe32(bytes_, kRelayX)); }
+int32_t RelayMessageView::YMm() const { return static_cast<int32_t>(LoadBe32(bytes_, kRelayY)); }
 int64_t RelayMessageView::SentNs() const { return static_cast<int64_t>(LoadBe64(bytes_, kSent)); }
 
 Result<RelayMessageRepr> RelayMessageRepr::Parse(const RelayMessageView& v) {
@@ -78,8 +78,8 @@ void RelayMessageRepr::Emit(std::span<uint8_t> out) const {
   StoreBe16(out, kReasons, reasons);
   StoreBe32(out, kVehicle, vehicle);
   StoreBe32(out, kSequence, sequence);
-  StoreBe32(out, kX, static_cast<uint32_t>(ToMm(position.x)));
-  StoreBe32(out, kY, static_cast<uint32_t>(ToMm(position.y)));
+  StoreBe32(out, kRelayX, static_cast<uint32_t>(RelayToMm(position.x)));
+  StoreBe32(out, kRelayY, static_cast<uint32_t>(RelayToMm(position.y)));
   StoreBe64(out, kSent, static_cast<uint64_t>(sent.NanoSeconds()));
 }
 

@@ -41,7 +41,7 @@ const WifiMode& GroupModeFor(WifiStandard standard, double rate_mbps) {
 }
 
 // The counter of each MacDropReason, in the enum's order.
-constexpr std::array<uint64_t DcfMac::Counters::*, 2> kDropCounter = {
+constexpr std::array<uint64_t DcfMac::Counters::*, 2> kMacDropCounter = {
     &DcfMac::Counters::drop_queue_full,   // kQueueFull
     &DcfMac::Counters::drop_retry_limit,  // kRetryLimit
 };
@@ -104,7 +104,7 @@ bool DcfMac::Enqueue(Packet msdu, Mac48Address dest) {
 }
 
 void DcfMac::Drop(const Packet& msdu, MacDropReason why) {
-  ++(counters_.*kDropCounter[static_cast<size_t>(why)]);
+  ++(counters_.*kMacDropCounter[static_cast<size_t>(why)]);
   drop(msdu, why);
 }
 

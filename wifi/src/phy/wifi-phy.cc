@@ -17,7 +17,7 @@ namespace swarmnet {
 namespace {
 using Counters = WifiPhy::Counters;
 // The counter of each RxDropReason, in the enum's order.
-constexpr std::array<uint64_t Counters::*, 9> kDropCounter = {
+constexpr std::array<uint64_t Counters::*, 9> kPhyDropCounter = {
     &Counters::drop_below_sensitivity,  // kBelowSensitivity
     &Counters::drop_sinr,               // kSinr
     &Counters::drop_busy_rx,            // kBusyRx
@@ -28,7 +28,7 @@ constexpr std::array<uint64_t Counters::*, 9> kDropCounter = {
     &Counters::drop_off,                // kOff
     &Counters::drop_fault,              // kFault
 };
-static_assert(kDropCounter.size() == EnumNames<RxDropReason>::kTable.size());
+static_assert(kPhyDropCounter.size() == EnumNames<RxDropReason>::kTable.size());
 }  // namespace
 
 WifiPhyConfig WifiPhyConfig::Ns2WaveLan() {
@@ -154,7 +154,7 @@ RxInfo WifiPhy::MakeRxInfo(const Ppdu& p, double power_w) const {
 }
 
 void WifiPhy::Drop(const Ppdu& p, RxDropReason why) {
-  ++(counters_.*kDropCounter[static_cast<size_t>(why)]);
+  ++(counters_.*kPhyDropCounter[static_cast<size_t>(why)]);
   SWARMNET_LOG(log_, kDebug) << "node " << node_id_ << " drops frame from " << p.tx_node << ": "
                              << EnumToString(why);
   rx_drop(p.psdu, why);
