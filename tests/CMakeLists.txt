@@ -17,6 +17,12 @@ function(swarmnet_module_tests module)
     GTest::gtest GTest::gtest_main)
   target_include_directories(swarmnet-${module}-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   swarmnet_warnings(swarmnet-${module}-tests)
+  # Not a unity build even where CMAKE_UNITY_BUILD is on (scripts/test): test
+  # files each define their own helpers (Net, Bytes, B(), ...) in anonymous
+  # namespaces under the same names. GoogleTest's header, in every one of
+  # them, is precompiled once per program instead.
+  set_target_properties(swarmnet-${module}-tests PROPERTIES UNITY_BUILD OFF)
+  target_precompile_headers(swarmnet-${module}-tests PRIVATE <gtest/gtest.h>)
   gtest_discover_tests(swarmnet-${module}-tests TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${module})
 endfunction()
