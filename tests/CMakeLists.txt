@@ -19,10 +19,11 @@ function(swarmnet_module_tests module)
   swarmnet_warnings(swarmnet-${module}-tests)
   # Not a unity build even where CMAKE_UNITY_BUILD is on (scripts/test): test
   # files each define their own helpers (Net, Bytes, B(), ...) in anonymous
-  # namespaces under the same names. GoogleTest's header, in every one of
-  # them, is precompiled once per program instead.
+  # namespaces under the same names. (GoogleTest's header precompiled per
+  # program saved about 1 s of CPU per test file, but GCC 12 at -O2 then
+  # reported false -Warray-bounds errors on std::string operator+ in
+  # experiment tests, so it is not used.)
   set_target_properties(swarmnet-${module}-tests PROPERTIES UNITY_BUILD OFF)
-  target_precompile_headers(swarmnet-${module}-tests PRIVATE <gtest/gtest.h>)
   gtest_discover_tests(swarmnet-${module}-tests TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${module})
 endfunction()
