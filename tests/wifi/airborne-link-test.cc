@@ -5,11 +5,10 @@
 #include <cmath>
 #include <vector>
 
-#include "swarmnet/core/mobility-model.h"
-#include "swarmnet/core/simulation.h"
 #include "swarmnet/wifi/helper/wifi-helper.h"
 #include "swarmnet/wifi/propagation/log-distance-loss.h"
 #include "swarmnet/wifi/propagation/obstruction-loss-model.h"
+#include "wifi/static-link-fixture.h"
 
 namespace swarmnet {
 namespace {
@@ -48,32 +47,21 @@ TEST(AirborneLink, NoObstructionLossWithAnAirborneEnd) {
 TEST(AirborneLink, ChannelUsesAltitudeAndDropsCachedLosses) {
   ObstacleSet world;
   world.Add(Obstacle::Circle({15, 0}, 3));
-  Simulation sim({.seed = 1, .run = 1});
-  NodeContainer nodes = NodeContainer::Create(sim, 2);
-  nodes[0].Install<MobilityModel>(std::make_unique<ConstantPositionMobility>(Vec2{0, 0}));
-  nodes[1].Install<MobilityModel>(std::make_unique<ConstantPositionMobility>(Vec2{30, 0}));
-  WifiChannelHelper helper;
-  helper.obstacles = &world;
-  WirelessChannel& channel = helper.Create(sim);
-  auto dev = WifiHelper{}.Install(channel, nodes);
-  std::vector<double> rx_dbm;
-  dev[1]->Phy().rx_begin.Connect(
-      [&](const Packet&, const RxInfo& info) { rx_dbm.push_back(info.rx_power_dbm); });
-  const auto send = [&] { dev[0]->Send(sim.NewPacket(100), Mac48Address::Broadcast(), 0x0800); };
-  sim.ScheduleAt(Seconds(1), send);
-  sim.ScheduleAt(Seconds(2), [&] { channel.SetAltitude(dev[1]->Phy(), 40); });
-  sim.ScheduleAt(Seconds(3), send);
-  sim.RunUntil(Seconds(4));
+  test::StaticLinkFixture f(world);
+  f.SendAt(Seconds(1));
+  f.sim.ScheduleAt(Seconds(2), [&] { f.channel->SetAltitude(f.dev[1]->Phy(), 40); });
+  f.SendAt(Seconds(3));
+  f.sim.RunUntil(Seconds(4));
+  const std::vector<double>& rx_dbm = f.rx_dbm;
   ASSERT_EQ(rx_dbm.size(), 2u);
-  EXPECT_EQ(channel.Altitude(dev[1]->Phy()), 40);
+  EXPECT_EQ(f.channel->Altitude(f.dev[1]->Phy()), 40);
   LinkEnds air{{0, 0}, {30, 0}, 1.5, 1.5, 0, 1};
   air.rx_altitude_m = 40;
-  const double p = dev[0]->Phy().Config().tx_power_dbm;
-  EXPECT_DOUBLE_EQ(rx_dbm[1], p - channel.Loss().LossDb(air, dev[0]->Phy().FrequencyHz()));
+  EXPECT_DOUBLE_EQ(rx_dbm[1], f.TxPowerDbm() - f.channel->Loss().LossDb(air, f.FrequencyHz()));
   // Longer (50 m instead of 30 m) but line of sight: the obstruction loss of
   // a 3 m disc across the path outweighs the extra distance.
   EXPECT_GT(rx_dbm[1], rx_dbm[0]);
-  EXPECT_THROW(channel.SetAltitude(dev[1]->Phy(), -1), std::invalid_argument);
+  EXPECT_THROW(f.channel->SetAltitude(f.dev[1]->Phy(), -1), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -315,6 +317,64 @@ TEST(FresnelObstructionTest, ManyEdgesSpillPastTheFixedBuffer) {
       FresnelObstructionLoss(world, {KnifeEdgeMethod::kExact, MultiEdgeMethod::kEpsteinPeterson})
           .LossDb({0, 0}, {41, 0}, kLambda);
   EXPECT_NEAR(ep, 40 * 20 * std::log10(2.0), 1e-6);  // each grazes its neighbours' chord too
+}
+
+TEST(FresnelObstructionTest, LossBoundIsBelowTheLossAndReachesWhatWasAsked) {
+  // A dense random world (60 circles and 20 squares over 100 m x 100 m, a
+  // fixed LCG so the test is reproducible) and links up to ~140 m: each
+  // LossBoundDb answer is either the exact LossDb, bit for bit, or a bound
+  // at most LossDb and at least the amount asked. Deygout and single-worst
+  // do bound for some links (so both early exits are exercised);
+  // Epstein-Peterson and an unbounded request never do.
+  uint64_t state = 12345;
+  const auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;  // [0, 1)
+  };
+  ObstacleSet world;
+  for (int i = 0; i < 60; ++i)
+    world.Add(Obstacle::Circle({100 * next(), 100 * next()}, 0.5 + 3 * next()));
+  for (int i = 0; i < 20; ++i) {
+    const Vec2 c{100 * next(), 100 * next()};
+    const double h = 0.5 + 2 * next();
+    world.Add(Obstacle::Polygon(
+        {{c.x - h, c.y - h}, {c.x + h, c.y - h}, {c.x + h, c.y + h}, {c.x - h, c.y + h}}));
+  }
+  for (KnifeEdgeMethod k : {KnifeEdgeMethod::kExact, KnifeEdgeMethod::kApprox}) {
+    for (MultiEdgeMethod m : {MultiEdgeMethod::kDeygout, MultiEdgeMethod::kSingleWorst,
+                              MultiEdgeMethod::kEpsteinPeterson}) {
+      FresnelObstructionLoss model(world, {k, m, 0.5});
+      int bounded = 0, before_main = 0;
+      for (int i = 0; i < 400; ++i) {
+        const Vec2 a{100 * next(), 100 * next()}, b{100 * next(), 100 * next()};
+        const double loss = model.LossDb(a, b, kLambda);
+        for (double enough : {-1.0, 0.0, 3.0, 10.0, 25.0, 40.0, 70.0}) {
+          bool exact = false;
+          const double got = model.LossBoundDb(a, b, kLambda, enough, &exact);
+          if (exact) {
+            EXPECT_EQ(got, loss) << i << " " << enough;
+          } else {
+            ++bounded;
+            EXPECT_LE(got, loss) << i << " " << enough;
+            EXPECT_GE(got, enough) << i << " " << enough;
+            // Above J of one edge plus its through-loss: stopped on the
+            // direct path or before a sub-path.
+            before_main += got < loss - 1e-6;
+          }
+        }
+        bool exact = false;
+        EXPECT_EQ(model.LossBoundDb(a, b, kLambda, std::numeric_limits<double>::infinity(), &exact),
+                  loss);
+        EXPECT_TRUE(exact);
+      }
+      if (m == MultiEdgeMethod::kEpsteinPeterson) {
+        EXPECT_EQ(bounded, 0);
+      } else {
+        EXPECT_GT(bounded, 100) << static_cast<int>(m);
+        EXPECT_GT(before_main, 50) << static_cast<int>(m);
+      }
+    }
+  }
 }
 
 TEST(FresnelObstructionTest, RejectsBadWavelength) {

@@ -71,6 +71,22 @@ void ObstacleSet::VisitCorridorImpl(const Segment& s, double half_width, VisitFn
       boost::make_function_output_iterator([&](const Value& v) { fn(ctx, v.second); }));
 }
 
+void ObstacleSet::VisitCorridorUntilImpl(const Segment& s, double half_width, StopFn fn,
+                                         void* ctx) const {
+  // Boost's callback query cannot be left early without query iterators
+  // (which allocate their traversal stack): once stopped, every value is
+  // refused before its box-to-segment test, so the rest of the walk costs
+  // only the node boxes' intersection tests.
+  bool stopped = false;
+  const BBox hull = ToBox(Rect::Bounding(s).Inflated(half_width));
+  index_->tree.query(bgi::intersects(hull) && bgi::satisfies([&](const Value& v) {
+                       return !stopped && ToRect(v.first).WithinDistance(s, half_width);
+                     }),
+                     boost::make_function_output_iterator([&](const Value& v) {
+                       if (!stopped) stopped = fn(ctx, v.second);
+                     }));
+}
+
 void ObstacleSet::QueryCorridor(const Segment& s, double half_width, std::vector<int>* out) const {
   VisitCorridor(s, half_width, [out](int id) { out->push_back(id); });
 }

@@ -3,6 +3,7 @@
 #include <string_view>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "swarmnet/wifi/phy/noise.h"
@@ -117,28 +118,61 @@ void WirelessChannel::DropStaleLosses() {
   ++counters_.loss_cache_flushes;
 }
 
-double WirelessChannel::LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx) {
-  const LinkEnds link{ptx,
-                      prx,
-                      ends_[tx].height_m,
-                      ends_[rx].height_m,
-                      ends_[tx].phy->NodeId(),
-                      ends_[rx].phy->NodeId(),
-                      ends_[tx].altitude_m,
-                      ends_[rx].altitude_m};
+LinkEnds WirelessChannel::Link(size_t tx, size_t rx, Vec2 ptx, Vec2 prx) const {
+  return LinkEnds{ptx,
+                  prx,
+                  ends_[tx].height_m,
+                  ends_[rx].height_m,
+                  ends_[tx].phy->NodeId(),
+                  ends_[rx].phy->NodeId(),
+                  ends_[tx].altitude_m,
+                  ends_[rx].altitude_m};
+}
+
+double WirelessChannel::LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx, double enough_db,
+                                   bool* exact) {
+  *exact = true;
+  const LinkEnds link = Link(tx, rx, ptx, prx);
   if (!cacheable_) return loss_->LossDb(link, frequency_hz_);
   bool found = false;
   LinkLossCache::Entry& c =
       loss_cache_.Find(static_cast<uint32_t>(tx), static_cast<uint32_t>(rx), &found);
   if (found && c.tx == ptx && c.rx == prx) {
+    // A bounded entry is a hit too: the link is where it was when bounded.
     ++counters_.loss_cache_hits;
+    if (!c.lower_bound) return c.loss_db;
+    if (std::isfinite(enough_db)) {
+      *exact = false;
+      return c.loss_db;
+    }
+    c.loss_db = loss_->LossDb(link, frequency_hz_);
+    c.lower_bound = false;
     return c.loss_db;
   }
   ++counters_.loss_cache_misses;
   c.tx = ptx;
   c.rx = prx;
-  c.loss_db = loss_->LossDb(link, frequency_hz_);
+  if (std::isfinite(enough_db)) {
+    c.loss_db = loss_->LossBoundDb(link, frequency_hz_, enough_db, exact);
+  } else {
+    c.loss_db = loss_->LossDb(link, frequency_hz_);
+  }
+  c.lower_bound = !*exact;
   return c.loss_db;
+}
+
+double WirelessChannel::ExactLinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx) {
+  const double loss = loss_->LossDb(Link(tx, rx, ptx, prx), frequency_hz_);
+  if (cacheable_) {
+    bool found = false;
+    LinkLossCache::Entry& c =
+        loss_cache_.Find(static_cast<uint32_t>(tx), static_cast<uint32_t>(rx), &found);
+    c.tx = ptx;
+    c.rx = prx;
+    c.loss_db = loss;
+    c.lower_bound = false;
+  }
+  return loss;
 }
 
 double WirelessChannel::RxPowerDbm(const WifiPhy& tx, const WifiPhy& rx, double tx_power_dbm) {
@@ -146,8 +180,9 @@ double WirelessChannel::RxPowerDbm(const WifiPhy& tx, const WifiPhy& rx, double 
   const Time now = sim_.Now();
   DropStaleLosses();
   const Vec2 ptx = ends_[t].mobility->Position(now), prx = ends_[r].mobility->Position(now);
+  bool exact;
   return tx_power_dbm + tx.Config().tx_gain_db + rx.Config().rx_gain_db -
-         LinkLossDb(t, r, ptx, prx);
+         LinkLossDb(t, r, ptx, prx, std::numeric_limits<double>::infinity(), &exact);
 }
 
 WirelessChannel::LinkTerms WirelessChannel::InspectLink(const WifiPhy& tx,
@@ -203,7 +238,18 @@ void WirelessChannel::Transmit(WifiPhy& sender, const PpduRef& ppdu) {
     // A stationary node is where the grid put it: no call into its mobility model.
     const Vec2 prx = e.stationary ? e.binned : e.mobility->Position(now);
     if (DistanceSquared(ptx, prx) > range * range) return;
-    const double rx_dbm = eirp + e.phy->Config().rx_gain_db - LinkLossDb(t, r, ptx, prx);
+    // Below the floor is all a loss above the budget needs to tell: the
+    // chain may answer with a lower bound reaching it, which decides from
+    // the same expression (the bound is at most the loss, so the received
+    // power formed from it is at least the exact one). When the bound does
+    // not decide, the exact loss does, as if there had been no bound.
+    const double gain = e.phy->Config().rx_gain_db;
+    const double budget = eirp + gain - config_.delivery_floor_dbm;
+    bool exact;
+    double rx_dbm = eirp + gain - LinkLossDb(t, r, ptx, prx, budget + 1e-6, &exact);
+    if (!exact && !(rx_dbm < config_.delivery_floor_dbm)) {
+      rx_dbm = eirp + gain - ExactLinkLossDb(t, r, ptx, prx);
+    }
     if (rx_dbm < config_.delivery_floor_dbm) {
       ++counters_.below_floor;
       return;

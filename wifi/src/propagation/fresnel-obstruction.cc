@@ -111,6 +111,19 @@ double FresnelObstructionLoss::LossDb(Vec2 a, Vec2 b, double wavelength_m) const
 
 double FresnelObstructionLoss::LossDb(Vec2 a, Vec2 b, double wavelength_m,
                                       std::vector<EdgeReport>* report) const {
+  bool exact;
+  return Evaluate(a, b, wavelength_m, report, std::numeric_limits<double>::infinity(), &exact);
+}
+
+double FresnelObstructionLoss::LossBoundDb(Vec2 a, Vec2 b, double wavelength_m, double enough_db,
+                                           bool* exact) const {
+  return Evaluate(a, b, wavelength_m, nullptr, enough_db, exact);
+}
+
+double FresnelObstructionLoss::Evaluate(Vec2 a, Vec2 b, double wavelength_m,
+                                        std::vector<EdgeReport>* report, double enough_db,
+                                        bool* exact) const {
+  *exact = true;
   if (!(std::isfinite(wavelength_m) && wavelength_m > 0)) {
     throw std::invalid_argument("FresnelObstructionLoss: wavelength must be finite and > 0");
   }
@@ -230,19 +243,56 @@ double FresnelObstructionLoss::LossDb(Vec2 a, Vec2 b, double wavelength_m,
     return worst;
   };
 
+  // Bounding (LossBoundDb): the total of kDeygout and kSingleWorst is at
+  // least J of any one edge against the direct path (J floored at 0 is
+  // non-decreasing in v and the main edge has the largest v) plus the
+  // through-loss seen so far (non-negative terms), and every partial sum
+  // below is formed in the order the exact total adds the same terms, so
+  // rounding keeps it below the exact value.
+  const bool bounding = std::isfinite(enough_db) && config_.db_per_meter_inside >= 0 &&
+                        config_.multi_edge != MultiEdgeMethod::kEpsteinPeterson;
+  if (bounding && enough_db <= 0) {
+    *exact = false;  // the loss is never negative
+    return 0;
+  }
+  // Below this v an edge alone cannot reach enough_db, so its J is not
+  // worth evaluating on the direct path (a guess from P.526 eq. 32 inverted,
+  // 0.6 dB below: eq. 32 is within 0.5 dB of eq. 31; only the cost depends
+  // on it, never the result).
+  double v_try = std::numeric_limits<double>::infinity();
+  if (bounding) {
+    const double y = std::pow(10.0, (std::min(enough_db, 1000.0) - 0.6 - 6.9) / 20.0);
+    v_try = (y * y - 1) / (2 * y) + 0.1;
+  }
+  double bound = -1;     // >= 0 once the direct path's query found enough
+  double best_v = -1e9;  // largest v tried so far
+
   EdgeList list;
   double inside_db = 0;
-  obstacles_->VisitCorridor(los, half_width, [&](int id) {
+  obstacles_->VisitCorridorUntil(los, half_width, [&](int id) {
     Edge e;
-    if (!make_edge(id, &e)) return;
-    if (e.v < kKnifeEdgeNoLossV) return;  // outside the first zone's reach
+    if (!make_edge(id, &e)) return false;
+    if (e.v < kKnifeEdgeNoLossV) return false;  // outside the first zone's reach
     // The line of sight's length inside counts for the obstacles that are
     // edges, and only for them (one that crosses the path always is).
     const bool want_chord = config_.db_per_meter_inside > 0 || report != nullptr;
     e.inside_m = want_chord ? (*obstacles_)[id].ChordLength(los) : 0.0;
     inside_db += config_.db_per_meter_inside * e.inside_m;
     list.Push(e);
+    if (!bounding || !(e.v > best_v) || e.v < v_try) return false;
+    best_v = e.v;
+    // This edge need not be the main one: its J may exceed the main edge's
+    // by rounding noise of the Fresnel integrals (their computed values need
+    // not be monotone to the last bit), far below the 1e-9 dB given away.
+    const double lb = Floored(e.v, method) + inside_db - 1e-9;
+    if (!(lb >= enough_db)) return false;
+    bound = lb;
+    return true;
   });
+  if (bound >= 0) {
+    *exact = false;
+    return bound;
+  }
 
   const std::span<Edge> edges = list.Edges();
   std::sort(edges.begin(), edges.end(),
@@ -266,9 +316,19 @@ double FresnelObstructionLoss::LossDb(Vec2 a, Vec2 b, double wavelength_m,
           if (e.v > main->v) main = &e;
         }
         const ProfilePoint tip = main->tip[main->side];
-        loss = Floored(main->v, method) +
-               Floored(worst_on_chord(start, tip, main->id, -1, nullptr), method) +
-               Floored(worst_on_chord(tip, end, main->id, -1, nullptr), method);
+        // The same sums as Jm + J1 + J2 + inside, in that order; each partial
+        // one is a lower bound of the total.
+        loss = Floored(main->v, method);
+        if (bounding && loss + inside_db >= enough_db) {
+          *exact = false;
+          return loss + inside_db;
+        }
+        loss = loss + Floored(worst_on_chord(start, tip, main->id, -1, nullptr), method);
+        if (bounding && loss + inside_db >= enough_db) {
+          *exact = false;
+          return loss + inside_db;
+        }
+        loss = loss + Floored(worst_on_chord(tip, end, main->id, -1, nullptr), method);
         break;
       }
       case MultiEdgeMethod::kEpsteinPeterson: {

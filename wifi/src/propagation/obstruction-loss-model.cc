@@ -9,4 +9,11 @@ double ObstructionLossModel::LossDb(const LinkEnds& link, double frequency_hz) c
   return obstruction_->LossDb(link.tx, link.rx, WavelengthM(frequency_hz));
 }
 
+double ObstructionLossModel::LossBoundDb(const LinkEnds& link, double frequency_hz,
+                                         double enough_db, bool* exact) const {
+  *exact = true;
+  if (link.Airborne()) return 0;
+  return obstruction_->LossBoundDb(link.tx, link.rx, WavelengthM(frequency_hz), enough_db, exact);
+}
+
 }  // namespace swarmnet

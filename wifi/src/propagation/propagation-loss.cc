@@ -37,6 +37,18 @@ double PropagationLossChain::LossDb(const LinkEnds& link, double frequency_hz) c
   return std::max(sum, min_total_loss_db_);
 }
 
+double PropagationLossChain::LossBoundDb(const LinkEnds& link, double frequency_hz,
+                                         double enough_db, bool* exact) const {
+  double sum = 0;
+  *exact = true;
+  for (const auto& term : terms_) {
+    bool term_exact;
+    sum += term->LossBoundDb(link, frequency_hz, enough_db - sum, &term_exact);
+    *exact = *exact && term_exact;
+  }
+  return std::max(sum, min_total_loss_db_);
+}
+
 double PropagationLossChain::MinLossDb(const LinkBound& bound) const {
   double sum = 0;
   for (const auto& term : terms_) sum += term->MinLossDb(bound);

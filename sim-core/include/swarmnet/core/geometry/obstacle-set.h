@@ -57,6 +57,12 @@ class ObstacleSet {
   void VisitCorridor(const Segment& s, double half_width, F&& visit) const {
     VisitCorridorImpl(s, half_width, &Thunk<std::remove_reference_t<F>>, Erase(visit));
   }
+  // As VisitCorridor, but `visit` returns a bool: true stops the query (no
+  // further id is visited; the rest of the tree walk only tests node boxes).
+  template <class F>
+  void VisitCorridorUntil(const Segment& s, double half_width, F&& visit) const {
+    VisitCorridorUntilImpl(s, half_width, &StopThunk<std::remove_reference_t<F>>, Erase(visit));
+  }
   // Appends the ids to *out (not cleared first).
   void QueryCorridor(const Segment& s, double half_width, std::vector<int>* out) const;
 
@@ -81,11 +87,17 @@ class ObstacleSet {
   static void Thunk(void* ctx, int id) {
     (*static_cast<F*>(ctx))(id);
   }
+  using StopFn = bool (*)(void* ctx, int id);
+  template <class F>
+  static bool StopThunk(void* ctx, int id) {
+    return (*static_cast<F*>(ctx))(id);
+  }
   template <class F>
   static void* Erase(F& f) {
     return const_cast<void*>(static_cast<const void*>(&f));
   }
   void VisitCorridorImpl(const Segment& s, double half_width, VisitFn fn, void* ctx) const;
+  void VisitCorridorUntilImpl(const Segment& s, double half_width, StopFn fn, void* ctx) const;
   void VisitWithinRadiusImpl(Vec2 p, double radius, VisitFn fn, void* ctx) const;
 
   struct Index;  // the Boost R-tree

@@ -127,7 +127,14 @@ class WirelessChannel : public Channel, public SimObject {
     double altitude_m = 0;    // platform altitude; 0: on the ground
   };
   size_t IndexOf(const WifiPhy& phy) const;
-  double LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx);
+  LinkEnds Link(size_t tx, size_t rx, Vec2 ptx, Vec2 prx) const;
+  // The link's loss, exact (*exact = true) or, when `enough_db` is finite
+  // and the chain found it cheaper, a lower bound of it that should reach
+  // enough_db (*exact = false; PropagationLossModel::LossBoundDb). Counts
+  // one cache hit or miss.
+  double LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx, double enough_db, bool* exact);
+  // The exact loss of a link LinkLossDb has just bounded (no counter).
+  double ExactLinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx);
   void RecomputeMaxRange(double eirp_dbm, bool force);
   void RefreshGridIfStale(Time now);
   // Empties the loss cache if the chain's state (the obstacles) changed

@@ -19,6 +19,9 @@ class LinkLossCache {
     uint64_t key = kEmpty;
     Vec2 tx, rx;
     double loss_db = 0;
+    // loss_db is only a lower bound of the link's loss, enough to know the
+    // link was below the delivery floor (PropagationLossModel::LossBoundDb).
+    bool lower_bound = false;
   };
 
   // The entry for (tx, rx), inserted empty-valued (key set, positions NaN)

@@ -83,7 +83,21 @@ class FresnelObstructionLoss {
   // how they combine.
   double LossDb(Vec2 a, Vec2 b, double wavelength_m, std::vector<EdgeReport>* report) const;
 
+  // For a caller that only needs to know whether the loss reaches `enough_db`
+  // (the channel's "below the delivery floor"): returns either the exact
+  // LossDb (*exact = true) or, with *exact = false, a lower bound of it that
+  // is at least `enough_db`, found before the whole multi-edge construction
+  // (the first edge deep enough on the direct path, or the Deygout main edge
+  // before the sub-paths are searched). A bound is never the loss: callers
+  // must not report or cache it as one. Only kDeygout and kSingleWorst bound
+  // (their total is at least any one edge's loss); kEpsteinPeterson, and a
+  // negative db_per_meter_inside, always return the exact loss.
+  double LossBoundDb(Vec2 a, Vec2 b, double wavelength_m, double enough_db, bool* exact) const;
+
  private:
+  double Evaluate(Vec2 a, Vec2 b, double wavelength_m, std::vector<EdgeReport>* report,
+                  double enough_db, bool* exact) const;
+
   const ObstacleSet* obstacles_;
   ObstructionConfig config_;
 };

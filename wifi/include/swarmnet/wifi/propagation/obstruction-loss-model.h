@@ -35,6 +35,10 @@ class ObstructionLossModel final : public PropagationLossModel {
   const FresnelObstructionLoss& Obstruction() const { return *obstruction_; }
 
   double LossDb(const LinkEnds& link, double frequency_hz) const override;
+  // FresnelObstructionLoss::LossBoundDb (a lower bound found before the
+  // whole Deygout construction once the loss is known to reach enough_db).
+  double LossBoundDb(const LinkEnds& link, double frequency_hz, double enough_db,
+                     bool* exact) const override;
   uint64_t StateVersion() const override { return obstruction_->ObstaclesVersion(); }
   const char* Name() const override { return "fresnel-obstruction"; }
 

@@ -86,6 +86,21 @@ class PropagationLossModel {
   // per transmission per receiver whenever the cache misses.
   virtual double LossDb(const LinkEnds& link, double frequency_hz) const = 0;
 
+  // For a caller that needs the loss only if it is below `enough_db` (the
+  // channel: a link whose loss exceeds its budget is below the delivery
+  // floor and dropped): either the exact LossDb (*exact = true) or, with
+  // *exact = false, a lower bound of LossDb that a model found cheaper than
+  // the loss, meant to be at least `enough_db` (the caller decides with it
+  // and computes LossDb when it does not suffice). The default computes
+  // LossDb. Only called for cacheable models (a bound must not consume
+  // random draws the exact evaluation would then repeat).
+  virtual double LossBoundDb(const LinkEnds& link, double frequency_hz, double enough_db,
+                             bool* exact) const {
+    (void)enough_db;
+    *exact = true;
+    return LossDb(link, frequency_hz);
+  }
+
   // False when the loss can change while both ends stay put (a fresh random
   // draw per packet): the channel must then evaluate it on every packet.
   virtual bool IsCacheable() const { return true; }
@@ -128,6 +143,11 @@ class PropagationLossChain final : public PropagationLossModel {
 
   double LossDb(const LinkEnds& link, double frequency_hz) const override;
   double MinLossDb(const LinkBound& bound) const override;
+  // The terms in order, each asked for a bound against what is left of
+  // `enough_db` after the terms before it; exact when every term was. The
+  // sum is formed as in LossDb, so a bound is never above the exact total.
+  double LossBoundDb(const LinkEnds& link, double frequency_hz, double enough_db,
+                     bool* exact) const override;
   // As above, and writes term i's own loss into (*per_term)[i] (resized to
   // Size(); reuses its capacity, so a diagnostic loop allocates once). The
   // total differs from the sum of the breakdown only when the floor applies.
