@@ -87,6 +87,18 @@ void ObstacleSet::VisitCorridorUntilImpl(const Segment& s, double half_width, St
                      }));
 }
 
+bool ObstacleSet::InCorridor(int id, const Segment& s, double half_width) const {
+  // The R-tree holds ToBox(Bounds()), which ToRect gives back exactly;
+  // bgi::intersects of two boxes is "not disjoint", closed on every side.
+  const Rect box = obstacles_[static_cast<size_t>(id)].Bounds();
+  const Rect hull = Rect::Bounding(s).Inflated(half_width);
+  if (box.max.x < hull.min.x || box.min.x > hull.max.x || box.max.y < hull.min.y ||
+      box.min.y > hull.max.y) {
+    return false;
+  }
+  return box.WithinDistance(s, half_width);
+}
+
 void ObstacleSet::QueryCorridor(const Segment& s, double half_width, std::vector<int>* out) const {
   VisitCorridor(s, half_width, [out](int id) { out->push_back(id); });
 }

@@ -267,6 +267,27 @@ double FresnelObstructionLoss::Evaluate(Vec2 a, Vec2 b, double wavelength_m,
   double bound = -1;     // >= 0 once the direct path's query found enough
   double best_v = -1e9;  // largest v tried so far
 
+  // The largest v against the chord p0-p1 among `listed` edges (but
+  // `skip`) that worst_on_chord(p0, p1, skip, -1) would visit and accept: a
+  // lower bound of what it returns.
+  const auto worst_listed_on_chord = [&](std::span<const Edge> listed, ProfilePoint p0,
+                                         ProfilePoint p1, int skip) {
+    double worst = -std::numeric_limits<double>::infinity();
+    const double length = std::hypot(p1.u - p0.u, p1.w - p0.w);
+    if (!(length > 0)) return worst;
+    const double hw = 1.01 * -kKnifeEdgeNoLossV * std::sqrt(wavelength_m * length / 8.0);
+    const Segment chord{to_world(p0), to_world(p1)};
+    for (const Edge& e : listed) {
+      if (e.id == skip || !obstacles_->InCorridor(e.id, chord, hw)) continue;
+      double v;
+      int side;
+      if (!EdgeV(e, p0, p1, wavelength_m, &v, &side)) continue;
+      if (!(e.tip[side].u > p0.u && e.tip[side].u < p1.u) || v <= worst) continue;
+      worst = v;
+    }
+    return worst;
+  };
+
   EdgeList list;
   double inside_db = 0;
   obstacles_->VisitCorridorUntil(los, half_width, [&](int id) {
@@ -322,6 +343,27 @@ double FresnelObstructionLoss::Evaluate(Vec2 a, Vec2 b, double wavelength_m,
         if (bounding && loss + inside_db >= enough_db) {
           *exact = false;
           return loss + inside_db;
+        }
+        // Without the sub-paths' queries: their worst edges are at least as
+        // bad as any edge of the direct path's list that the sub-path's
+        // query would visit (the same make_edge, side choice and filters).
+        if (bounding) {
+          const double v1 = worst_listed_on_chord(edges, start, tip, main->id);
+          const double v2 = worst_listed_on_chord(edges, tip, end, main->id);
+          // Eq. 32 is within 0.5 dB of eq. 31 (v > -0.7): the Fresnel
+          // integrals are only worth evaluating when the bound may decide.
+          const bool may = method == KnifeEdgeMethod::kApprox ||
+                           loss + Floored(v1, KnifeEdgeMethod::kApprox) +
+                                   Floored(v2, KnifeEdgeMethod::kApprox) + inside_db + 1.2 >=
+                               enough_db;
+          if (may) {
+            // v1, v2 are at most the sub-paths' worst v; 1e-9 dB as above.
+            const double lb = loss + Floored(v1, method) + Floored(v2, method) + inside_db - 1e-9;
+            if (lb >= enough_db) {
+              *exact = false;
+              return lb;
+            }
+          }
         }
         loss = loss + Floored(worst_on_chord(start, tip, main->id, -1, nullptr), method);
         if (bounding && loss + inside_db >= enough_db) {

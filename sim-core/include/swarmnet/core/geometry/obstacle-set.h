@@ -63,6 +63,9 @@ class ObstacleSet {
   void VisitCorridorUntil(const Segment& s, double half_width, F&& visit) const {
     VisitCorridorUntilImpl(s, half_width, &StopThunk<std::remove_reference_t<F>>, Erase(visit));
   }
+  // Whether VisitCorridor(s, half_width, ...) visits obstacle `id`: the same
+  // two box tests, for one obstacle.
+  bool InCorridor(int id, const Segment& s, double half_width) const;
   // Appends the ids to *out (not cleared first).
   void QueryCorridor(const Segment& s, double half_width, std::vector<int>* out) const;
 
