@@ -7,31 +7,12 @@
 
 namespace swarmnet {
 
-uint32_t CalendarEventQueue::NewSlot() {
-  if (slot_count_ > kSlotMask) ThrowTooMany();
-  if (slot_count_ == chunks_.size() * kChunkSize) {
-    chunks_.push_back(std::make_unique<Slot[]>(kChunkSize));
-  }
-  return slot_count_++;
-}
-
 CalendarEventQueue::CalendarEventQueue() : mask_(15), heads_(16, kNil) {}
 
-void CalendarEventQueue::ThrowTooMany() {
-  throw std::length_error(
-      "CalendarEventQueue: more than 2^24 events pending at once or 2^40 events scheduled in one "
-      "simulation");
-}
-
 bool CalendarEventQueue::Cancel(EventId id) {
-  if (!IsPending(id)) return false;
-  Slot& s = SlotAt(id.slot);
-  s.order = 0;
-  s.fn.Reset();
-  free_.push_back(id.slot);
-  --live_;
+  if (!pool_.Cancel(id)) return false;
   ++stale_;
-  if (stale_ > 1024 && stale_ > live_) Rebuild(shift_, heads_.size());
+  if (stale_ > 1024 && stale_ > Size()) Rebuild(shift_, heads_.size());
   return true;
 }
 
@@ -86,8 +67,8 @@ void CalendarEventQueue::Refill() {
   if (current_.size() > 1) std::sort(current_.begin(), current_.end(), Greater);
 }
 
-void CalendarEventQueue::Adapt() {
-  next_check_ = pops_ + std::max<uint64_t>(4096, 2 * static_cast<uint64_t>(live_));
+void CalendarEventQueue::Adapt(size_t pending) {
+  next_check_ = pops_ + std::max<uint64_t>(4096, 2 * static_cast<uint64_t>(pending));
   int shift = static_cast<int>(shift_);
   if (days_visited_ > 0) {
     // Keys per visited day: aim at about 1.5, act when off by 2x.
@@ -103,7 +84,7 @@ void CalendarEventQueue::Adapt() {
   keys_gathered_ = 0;
   // Two buckets per pending event: the ring then spans about three mean
   // lead times at the target day length, so few keys wait in far_.
-  const size_t want = std::bit_ceil(std::clamp<size_t>(2 * live_, 16, size_t{1} << 24));
+  const size_t want = std::bit_ceil(std::clamp<size_t>(2 * pending, 16, size_t{1} << 24));
   size_t ring = heads_.size();
   if (want > ring || 4 * want < ring) ring = want;
   if (static_cast<unsigned>(shift) != shift_ || ring != heads_.size()) {
@@ -152,26 +133,17 @@ void CalendarEventQueue::Rebuild(unsigned shift, size_t buckets) {
 }
 
 void CalendarEventQueue::Clear() {
-  auto release = [this](const Entry& e) {
-    Slot& s = SlotAt(e.Slot());
-    if (s.order == e.order) {
-      s.order = 0;
-      s.fn.Reset();
-      free_.push_back(e.Slot());
-    }
-  };
-  for (const Entry& e : current_) release(e);
+  for (const Entry& e : current_) pool_.Discard(e);
   for (uint32_t head : heads_) {
-    for (uint32_t n = head; n != kNil; n = nodes_[n].next) release(nodes_[n].e);
+    for (uint32_t n = head; n != kNil; n = nodes_[n].next) pool_.Discard(nodes_[n].e);
   }
-  for (const Entry& e : far_) release(e);
+  for (const Entry& e : far_) pool_.Discard(e);
   current_.clear();
   far_.clear();
   nodes_.clear();
   free_node_ = kNil;
   bucket_keys_ = 0;
   std::fill(heads_.begin(), heads_.end(), kNil);
-  live_ = 0;
   stale_ = 0;
 }
 

@@ -1,35 +1,14 @@
 #include "swarmnet/core/event-queue.h"
 
-#include <stdexcept>
-
 namespace swarmnet {
 
-uint32_t EventQueue::NewSlot() {
-  if (slot_count_ > kSlotMask) ThrowTooMany();
-  if (slot_count_ == chunks_.size() * kChunkSize) {
-    chunks_.push_back(std::make_unique<Slot[]>(kChunkSize));
-  }
-  return slot_count_++;
-}
-
 bool EventQueue::Cancel(EventId id) {
-  if (!IsPending(id)) return false;
-  Slot& s = SlotAt(id.slot);
-  s.order = 0;
-  s.fn.Reset();
-  free_.push_back(id.slot);
-  --live_;
+  if (!pool_.Cancel(id)) return false;
   ++stale_;
   // Keep the heap from filling with dead keys under cancel-heavy loads
   // (MAC timeouts are cancelled far more often than they fire).
-  if (stale_ > 1024 && stale_ > live_) PurgeStale();
+  if (stale_ > 1024 && stale_ > Size()) PurgeStale();
   return true;
-}
-
-void EventQueue::ThrowTooMany() {
-  throw std::length_error(
-      "EventQueue: more than 2^24 events pending at once or 2^40 events scheduled in one "
-      "simulation");
 }
 
 void EventQueue::HeapPop() {
@@ -103,7 +82,7 @@ void EventQueue::SiftDown(size_t i) {
 void EventQueue::PurgeStale() {
   size_t out = kPad;
   for (size_t k = kPad; k < heap_.size(); ++k) {
-    if (!IsStale(heap_[k])) heap_[out++] = heap_[k];
+    if (!pool_.IsStale(heap_[k])) heap_[out++] = heap_[k];
   }
   heap_.resize(out);
   stale_ = 0;
@@ -112,17 +91,8 @@ void EventQueue::PurgeStale() {
 }
 
 void EventQueue::Clear() {
-  for (size_t k = kPad; k < heap_.size(); ++k) {
-    const Entry& e = heap_[k];
-    Slot& s = SlotAt(e.Slot());
-    if (s.order == e.order) {
-      s.order = 0;
-      s.fn.Reset();
-      free_.push_back(e.Slot());
-    }
-  }
+  for (size_t k = kPad; k < heap_.size(); ++k) pool_.Discard(heap_[k]);
   heap_.resize(kPad);
-  live_ = 0;
   stale_ = 0;
 }
 

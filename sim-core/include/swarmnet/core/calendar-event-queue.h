@@ -1,6 +1,6 @@
 // An alternative pending-event set with the interface of EventQueue: a
-// calendar queue (after Brown 1988) that keeps the same slots, the same
-// (time, insertion order) keys and lazy cancellation, so it pops in exactly
+// calendar queue (after Brown 1988) over the same EventSlotPool (slots,
+// (time, insertion order) keys, lazy cancellation), so it pops in exactly
 // the same order (earliest first, equal times FIFO).
 //
 // Layout (measurements and the reason it is not the default in
@@ -24,22 +24,20 @@
 //   they outnumber live ones, as in EventQueue.
 #pragma once
 
-#include <bit>
+#include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <memory>
 #include <utility>
 #include <vector>
 
 #include "swarmnet/core/event-id.h"
-#include "swarmnet/core/inline-function.h"
+#include "swarmnet/core/event-slot-pool.h"
 #include "swarmnet/core/time.h"
 
 namespace swarmnet {
 
 class CalendarEventQueue {
  public:
-  using Callback = InlineFunction<void(), 48>;
+  using Callback = EventSlotPool::Callback;
 
   CalendarEventQueue();
   CalendarEventQueue(const CalendarEventQueue&) = delete;
@@ -47,24 +45,16 @@ class CalendarEventQueue {
 
   template <class F>
   [[gnu::always_inline]] EventId Insert(Time t, F&& f) {
-    if (last_seq_ == kMaxSeq) [[unlikely]]
-      ThrowTooMany();
-    const uint32_t slot = AllocSlot();
-    Slot& s = SlotAt(slot);
-    s.fn = Callback(std::forward<F>(f));
-    s.order = (++last_seq_ << kSlotBits) | slot;
-    Place(Entry{s.order, t.NanoSeconds()});
-    ++live_;
-    return EventId{slot, s.order};
+    const EventKey k = pool_.Acquire(t, std::forward<F>(f));
+    Place(k);
+    return EventSlotPool::IdOf(k);
   }
 
   bool Cancel(EventId id);
-  bool IsPending(EventId id) const {
-    return id.seq != 0 && id.slot < slot_count_ && SlotAt(id.slot).order == id.seq;
-  }
+  bool IsPending(EventId id) const { return pool_.IsPending(id); }
 
-  bool Empty() const { return live_ == 0; }
-  size_t Size() const { return live_; }
+  bool Empty() const { return pool_.Pending() == 0; }
+  size_t Size() const { return pool_.Pending(); }
 
   // Time of the earliest live event; the queue must not be empty.
   Time NextTime() {
@@ -79,15 +69,9 @@ class CalendarEventQueue {
     EnsureCurrent();
     const Entry top = current_.back();
     current_.pop_back();
-    --live_;
     if (++pops_ == next_check_) [[unlikely]]
-      Adapt();
-    Slot& s = SlotAt(top.Slot());
-    s.order = 0;
-    before_run(Time::FromNanoSeconds(top.time));
-    s.fn();
-    s.fn.Reset();
-    free_.push_back(top.Slot());
+      Adapt(Size() - 1);
+    pool_.Run(top, before_run);
   }
 
   void Clear();
@@ -99,50 +83,15 @@ class CalendarEventQueue {
   size_t BucketCountForTesting() const { return heads_.size(); }
 
  private:
-  struct Entry {
-    uint64_t order;  // insertion counter << kSlotBits | slot
-    int64_t time;
-    uint32_t Slot() const { return static_cast<uint32_t>(order & kSlotMask); }
-  };
-  // (time, order) as one signed 128-bit integer, as in EventQueue.
-  static bool Less(const Entry& a, const Entry& b) {
-    Int128 x, y;
-    std::memcpy(&x, &a, sizeof x);
-    std::memcpy(&y, &b, sizeof y);
-    return x < y;
-  }
-  static bool Greater(const Entry& a, const Entry& b) { return Less(b, a); }
+  using Entry = EventKey;
+  static bool Less(const Entry& a, const Entry& b) { return EventKey::Less(a, b); }
+  static bool Greater(const Entry& a, const Entry& b) { return EventKey::Less(b, a); }
   struct Node {
     Entry e;
     uint32_t next;
   };
-  struct Slot {
-    Callback fn;
-    uint64_t order = 0;
-  };
-  __extension__ using Int128 = __int128;
-  static_assert(std::endian::native == std::endian::little, "Entry layout assumes little endian");
-  static constexpr unsigned kSlotBits = 24;
-  static constexpr uint64_t kSlotMask = (uint64_t{1} << kSlotBits) - 1;
-  static constexpr uint64_t kMaxSeq = (uint64_t{1} << (64 - kSlotBits)) - 1;
-  static constexpr uint32_t kChunkBits = 10;
-  static constexpr uint32_t kChunkSize = 1u << kChunkBits;
   static constexpr uint32_t kNil = 0xffffffffu;
-
-  Slot& SlotAt(uint32_t i) { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
-  const Slot& SlotAt(uint32_t i) const { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
-  // The hot path (a free slot) inline, the growth out of line: with the
-  // growth inline GCC stopped inlining the insertion into callers.
-  [[gnu::always_inline]] uint32_t AllocSlot() {
-    if (!free_.empty()) [[likely]] {
-      const uint32_t s = free_.back();
-      free_.pop_back();
-      return s;
-    }
-    return NewSlot();
-  }
-  uint32_t NewSlot();
-  bool IsStale(const Entry& e) const { return SlotAt(e.Slot()).order != e.order; }
+  bool IsStale(const Entry& e) const { return pool_.IsStale(e); }
 
   // Day number of a time: offset binary, so that negative times order too.
   uint64_t Day(int64_t t) const {
@@ -186,10 +135,11 @@ class CalendarEventQueue {
   void InsertCurrent(const Entry& e);
   void PushFar(const Entry& e);
   void Refill();
-  void Adapt();
+  // pending: live events not counting the one being popped.
+  void Adapt(size_t pending);
   void Rebuild(unsigned shift, size_t buckets);
-  [[noreturn]] static void ThrowTooMany();
 
+  EventSlotPool pool_;
   // Days [0, today_] are in current_, (today_, today_ + ring) in the ring.
   uint64_t today_ = 0;
   unsigned shift_ = 10;  // 1.024 us days until the first adaptation
@@ -206,12 +156,6 @@ class CalendarEventQueue {
   uint64_t next_check_ = 4096;
   uint64_t days_visited_ = 0;
   uint64_t keys_gathered_ = 0;
-
-  std::vector<std::unique_ptr<Slot[]>> chunks_;
-  std::vector<uint32_t> free_;
-  uint32_t slot_count_ = 0;
-  uint64_t last_seq_ = 0;
-  size_t live_ = 0;
   size_t stale_ = 0;
 };
 

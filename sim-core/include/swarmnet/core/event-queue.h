@@ -1,5 +1,5 @@
 // The pending-event set: a 4-ary implicit min-heap of (time, sequence) keys
-// over a slab of callback slots, with lazy cancellation.
+// over the callback slots of an EventSlotPool, with lazy cancellation.
 //
 // Why this shape (measurements in docs/PERFORMANCE.md, alternatives kept in
 // bench/event-queue-bench.cc):
@@ -13,29 +13,25 @@
 // - Cancel frees the slot at once and leaves a stale key in the heap that is
 //   skipped when popped (its order key no longer matches the slot's). Stale keys
 //   are purged when they outnumber live ones, bounding memory.
-// - The sequence number is a global insertion counter, so equal times pop in
-//   scheduling order (FIFO) and an EventId can never alias a reused slot.
+// - Slots, keys, the FIFO order of equal times and EventIds come from
+//   EventSlotPool (event-slot-pool.h), shared with CalendarEventQueue.
 #pragma once
 
-#include <bit>
-#include <cassert>
+#include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <memory>
 #include <new>
 #include <utility>
 #include <vector>
 
 #include "swarmnet/core/event-id.h"
-#include "swarmnet/core/inline-function.h"
+#include "swarmnet/core/event-slot-pool.h"
 #include "swarmnet/core/time.h"
 
 namespace swarmnet {
 
 class EventQueue {
  public:
-  // 48 bytes of captures inline: `this`, a Packet and a few scalars.
-  using Callback = InlineFunction<void(), 48>;
+  using Callback = EventSlotPool::Callback;
 
   EventQueue() = default;
   EventQueue(const EventQueue&) = delete;
@@ -43,25 +39,17 @@ class EventQueue {
 
   template <class F>
   [[gnu::always_inline]] EventId Insert(Time t, F&& f) {
-    if (last_seq_ == kMaxSeq) [[unlikely]]
-      ThrowTooMany();
-    const uint32_t slot = AllocSlot();
-    Slot& s = SlotAt(slot);
-    s.fn = Callback(std::forward<F>(f));
-    s.order = (++last_seq_ << kSlotBits) | slot;
-    HeapPush(Entry{s.order, t.NanoSeconds()});
-    ++live_;
-    return EventId{slot, s.order};
+    const EventKey k = pool_.Acquire(t, std::forward<F>(f));
+    HeapPush(Entry{k});
+    return EventSlotPool::IdOf(k);
   }
 
   // Returns true if the event was pending and is now cancelled.
   bool Cancel(EventId id);
-  bool IsPending(EventId id) const {
-    return id.seq != 0 && id.slot < slot_count_ && SlotAt(id.slot).order == id.seq;
-  }
+  bool IsPending(EventId id) const { return pool_.IsPending(id); }
 
-  bool Empty() const { return live_ == 0; }
-  size_t Size() const { return live_; }
+  bool Empty() const { return pool_.Pending() == 0; }
+  size_t Size() const { return pool_.Pending(); }
 
   // Time of the earliest live event; the queue must not be empty.
   Time NextTime() {
@@ -77,13 +65,7 @@ class EventQueue {
     DropStaleTop();
     const Entry top = Top();
     HeapPop();
-    --live_;
-    Slot& s = SlotAt(top.Slot());
-    s.order = 0;  // no longer pending, even while it runs
-    before_run(Time::FromNanoSeconds(top.time));
-    s.fn();
-    s.fn.Reset();
-    free_.push_back(top.Slot());
+    pool_.Run(top, before_run);
   }
 
   // Destroys all pending callbacks (releasing what they capture).
@@ -93,33 +75,9 @@ class EventQueue {
   size_t HeapSizeForTesting() const { return HeapSize(); }
 
  private:
-  // 16 bytes: `order` = insertion counter << kSlotBits | slot. Laid out so
-  // that, read as one little-endian signed 128-bit integer, the entry
-  // compares as (time, insertion order): a single branch-free comparison.
-  struct alignas(16) Entry {
-    uint64_t order;
-    int64_t time;
-    uint32_t Slot() const { return static_cast<uint32_t>(order & kSlotMask); }
-  };
-  static bool Less(const Entry& a, const Entry& b) {
-    Int128 x, y;
-    std::memcpy(&x, &a, sizeof x);
-    std::memcpy(&y, &b, sizeof y);
-    return x < y;
-  }
-  struct Slot {
-    Callback fn;
-    uint64_t order = 0;  // heap order key of the pending event using it, 0 when free
-  };
-  __extension__ using Int128 = __int128;
-  static_assert(std::endian::native == std::endian::little, "Entry layout assumes little endian");
-  // Up to 2^24 (16.7 million) events pending at once and 2^40 (1.1e12)
-  // insertions per simulation; exceeding either throws std::length_error.
-  static constexpr unsigned kSlotBits = 24;
-  static constexpr uint64_t kSlotMask = (uint64_t{1} << kSlotBits) - 1;
-  static constexpr uint64_t kMaxSeq = (uint64_t{1} << (64 - kSlotBits)) - 1;
-  static constexpr uint32_t kChunkBits = 10;  // 1024 slots per chunk
-  static constexpr uint32_t kChunkSize = 1u << kChunkBits;
+  // The 16-byte key, aligned so that a group of four is one cache line.
+  struct alignas(16) Entry : EventKey {};
+  static bool Less(const Entry& a, const Entry& b) { return EventKey::Less(a, b); }
   static constexpr size_t kArity = 4;
   // Heap entry i is heap_[kPad + i]: the children of i, 4i+1..4i+4, are then
   // heap_[4(i+1)..4(i+1)+3], bytes 64(i+1).. of a 64-byte aligned buffer.
@@ -141,24 +99,8 @@ class EventQueue {
   size_t HeapSize() const { return heap_.size() - kPad; }
   const Entry& Top() const { return heap_[kPad]; }
 
-  Slot& SlotAt(uint32_t i) { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
-  const Slot& SlotAt(uint32_t i) const { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
-
-  // The hot path (a free slot) inline, the growth out of line: with the
-  // growth inline GCC stopped inlining the insertion into callers.
-  [[gnu::always_inline]] uint32_t AllocSlot() {
-    if (!free_.empty()) [[likely]] {
-      const uint32_t s = free_.back();
-      free_.pop_back();
-      return s;
-    }
-    return NewSlot();
-  }
-  uint32_t NewSlot();
-
-  bool IsStale(const Entry& e) const { return SlotAt(e.Slot()).order != e.order; }
   void DropStaleTop() {
-    while (IsStale(Top())) {
+    while (pool_.IsStale(Top())) {
       HeapPop();
       --stale_;
     }
@@ -177,17 +119,12 @@ class EventQueue {
     h[i] = e;
   }
   void HeapPop();
-  [[noreturn]] static void ThrowTooMany();
   void SiftDown(size_t i);
   void PurgeStale();
 
+  EventSlotPool pool_;
   std::vector<Entry, CacheLineAllocator<Entry>> heap_ =
       std::vector<Entry, CacheLineAllocator<Entry>>(kPad);
-  std::vector<std::unique_ptr<Slot[]>> chunks_;
-  std::vector<uint32_t> free_;
-  uint32_t slot_count_ = 0;
-  uint64_t last_seq_ = 0;
-  size_t live_ = 0;
   size_t stale_ = 0;
 };
 
