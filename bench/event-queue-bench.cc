@@ -61,7 +61,8 @@ void BM_Hold_Simulation(benchmark::State& state) {
 }
 BENCHMARK(BM_Hold_Simulation)->Arg(100)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
-// --- the queue alone (no Simulation): the default 4-ary heap, the calendar
+// --- the queue alone (no Simulation): the default 4-ary heap, the 8-ary
+// heap (the same code with eight children per node), the calendar
 // queue (swarmnet/core/calendar-event-queue.h, selectable behind Simulation
 // with -DSWARMNET_EVENT_QUEUE=calendar), and alternative 0: the same slots
 // and callbacks over a radix heap (bench/radix-event-queue.h), measured and
@@ -93,6 +94,12 @@ void BM_Hold_SlotQueue(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_Hold_SlotQueue, EventQueue)
     ->Name("BM_Hold_FourAryHeap")
+    ->Arg(100)
+    ->Arg(10000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Hold_SlotQueue, EightAryEventQueue)
+    ->Name("BM_Hold_EightAryHeap")
     ->Arg(100)
     ->Arg(10000)
     ->Arg(1000000)

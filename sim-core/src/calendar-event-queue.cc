@@ -31,10 +31,15 @@ void CalendarEventQueue::Refill() {
   if (bucket_keys_ == 0) {
     if (far_.empty()) throw std::logic_error("CalendarEventQueue: no event pending");
     today_ = Day(far_.front().time);  // the ring is empty: jump
+    ++days_visited_;
   } else {
-    ++today_;
+    // Step over empty days here rather than one call per day: the ring holds
+    // a key, so the next non-empty day is inside it, before any far key's.
+    do {
+      ++today_;
+      ++days_visited_;
+    } while (heads_[static_cast<size_t>(today_) & mask_] == kNil);
   }
-  ++days_visited_;
   // The ring's end moved: far keys whose day it now covers move in. Every
   // far key's day is >= today_ (it was >= the ring's end when it was placed).
   const size_t ring = heads_.size();
@@ -48,6 +53,9 @@ void CalendarEventQueue::Refill() {
     }
     PushBucket(static_cast<size_t>(Day(e.time)) & mask_, e);
   }
+  // Gather today's list into current_ and sort it descending: by insertion
+  // for a few keys (a day holds one or two once adapted, where std::sort's
+  // set-up cost more than the sorting), std::sort beyond.
   const size_t b = static_cast<size_t>(today_) & mask_;
   for (uint32_t n = heads_[b]; n != kNil;) {
     Node& x = nodes_[n];
@@ -64,7 +72,17 @@ void CalendarEventQueue::Refill() {
     --bucket_keys_;
   }
   heads_[b] = kNil;
-  if (current_.size() > 1) std::sort(current_.begin(), current_.end(), Greater);
+  const size_t n = current_.size();
+  if (n <= 16) {
+    for (size_t i = 1; i < n; ++i) {
+      const Entry e = current_[i];
+      size_t j = i;
+      for (; j > 0 && Greater(e, current_[j - 1]); --j) current_[j] = current_[j - 1];
+      current_[j] = e;
+    }
+  } else {
+    std::sort(current_.begin(), current_.end(), Greater);
+  }
 }
 
 void CalendarEventQueue::Adapt(size_t pending) {

@@ -2,7 +2,8 @@
 
 namespace swarmnet {
 
-bool EventQueue::Cancel(EventId id) {
+template <size_t kArity>
+bool HeapEventQueue<kArity>::Cancel(EventId id) {
   if (!pool_.Cancel(id)) return false;
   ++stale_;
   // Keep the heap from filling with dead keys under cancel-heavy loads
@@ -11,7 +12,8 @@ bool EventQueue::Cancel(EventId id) {
   return true;
 }
 
-void EventQueue::HeapPop() {
+template <size_t kArity>
+void HeapEventQueue<kArity>::HeapPop() {
   // Floyd's bottom-up deletion: walk the hole at the root down to a leaf
   // along the smaller children (no comparison against the moved element on
   // the way), then sift the former last element up from there. It came from
@@ -28,9 +30,13 @@ void EventQueue::HeapPop() {
     if (first + kArity <= n) {
       // Branch-free min of four: with random times a branchy version
       // mispredicts about half the time.
-      const size_t b01 = first + static_cast<size_t>(Less(h[first + 1], h[first]));
-      const size_t b23 = first + 2 + static_cast<size_t>(Less(h[first + 3], h[first + 2]));
-      best = Less(h[b23], h[b01]) ? b23 : b01;
+      if constexpr (kArity == 4) {
+        const size_t b01 = first + static_cast<size_t>(Less(h[first + 1], h[first]));
+        const size_t b23 = first + 2 + static_cast<size_t>(Less(h[first + 3], h[first + 2]));
+        best = Less(h[b23], h[b01]) ? b23 : b01;
+      } else {
+        best = MinOf<kArity>(h, first);
+      }
     } else if (first < n) {
       best = first;
       for (size_t c = first + 1; c < n; ++c) best = Less(h[c], h[best]) ? c : best;
@@ -49,7 +55,8 @@ void EventQueue::HeapPop() {
   h[i] = last;
 }
 
-void EventQueue::SiftDown(size_t i) {
+template <size_t kArity>
+void HeapEventQueue<kArity>::SiftDown(size_t i) {
   // Child selection is written without data-dependent branches: with random
   // event times a branchy min-of-four mispredicts about half the time, and
   // that, not memory, dominated the hold-model profile. It repeats HeapPop's
@@ -63,9 +70,13 @@ void EventQueue::SiftDown(size_t i) {
     const size_t first = i * kArity + 1;
     size_t best;
     if (first + kArity <= n) {
-      const size_t b01 = first + static_cast<size_t>(Less(h[first + 1], h[first]));
-      const size_t b23 = first + 2 + static_cast<size_t>(Less(h[first + 3], h[first + 2]));
-      best = Less(h[b23], h[b01]) ? b23 : b01;
+      if constexpr (kArity == 4) {
+        const size_t b01 = first + static_cast<size_t>(Less(h[first + 1], h[first]));
+        const size_t b23 = first + 2 + static_cast<size_t>(Less(h[first + 3], h[first + 2]));
+        best = Less(h[b23], h[b01]) ? b23 : b01;
+      } else {
+        best = MinOf<kArity>(h, first);
+      }
     } else if (first < n) {
       best = first;
       for (size_t c = first + 1; c < n; ++c) best = Less(h[c], h[best]) ? c : best;
@@ -79,7 +90,8 @@ void EventQueue::SiftDown(size_t i) {
   h[i] = e;
 }
 
-void EventQueue::PurgeStale() {
+template <size_t kArity>
+void HeapEventQueue<kArity>::PurgeStale() {
   size_t out = kPad;
   for (size_t k = kPad; k < heap_.size(); ++k) {
     if (!pool_.IsStale(heap_[k])) heap_[out++] = heap_[k];
@@ -90,10 +102,14 @@ void EventQueue::PurgeStale() {
   for (size_t i = (HeapSize() - 2) / kArity + 1; i-- > 0;) SiftDown(i);
 }
 
-void EventQueue::Clear() {
+template <size_t kArity>
+void HeapEventQueue<kArity>::Clear() {
   for (size_t k = kPad; k < heap_.size(); ++k) pool_.Discard(heap_[k]);
   heap_.resize(kPad);
   stale_ = 0;
 }
+
+template class HeapEventQueue<4>;
+template class HeapEventQueue<8>;
 
 }  // namespace swarmnet

@@ -46,11 +46,13 @@ class EventQueueContract : public ::testing::Test {
   std::vector<int> ran_;
 };
 
-using Queues = ::testing::Types<EventQueue, CalendarEventQueue>;
+using Queues = ::testing::Types<EventQueue, EightAryEventQueue, CalendarEventQueue>;
 struct QueueName {
   template <class Queue>
   static std::string GetName(int) {
-    return std::is_same_v<Queue, EventQueue> ? "Heap" : "Calendar";
+    if constexpr (std::is_same_v<Queue, EventQueue>) return "Heap";
+    if constexpr (std::is_same_v<Queue, EightAryEventQueue>) return "EightAryHeap";
+    return "Calendar";
   }
 };
 TYPED_TEST_SUITE(EventQueueContract, Queues, QueueName);

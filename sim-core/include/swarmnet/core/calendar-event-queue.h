@@ -14,7 +14,8 @@
 //   search. Keys beyond the ring wait in a binary min-heap (`far_`) and move
 //   into the ring as its end advances.
 // - When today is used up, the next non-empty day's list is gathered into
-//   `current_` and sorted. If the ring is empty, today jumps to the earliest
+//   `current_` and sorted (empty days are stepped over in one loop; up to 16
+//   keys by insertion). If the ring is empty, today jumps to the earliest
 //   far key's day.
 // - Every max(4096, 2 x pending) pops the queue compares the keys per visited
 //   day with its target (about 1.5) and the ring with the population (two

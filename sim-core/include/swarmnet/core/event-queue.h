@@ -29,13 +29,17 @@
 
 namespace swarmnet {
 
-class EventQueue {
+// kArity children per node: 4 (EventQueue, the default) puts a node's
+// children on one cache line; 8 (EightAryEventQueue, measured in
+// docs/PERFORMANCE.md) on two, with a third fewer levels.
+template <size_t kArity>
+class HeapEventQueue {
  public:
   using Callback = EventSlotPool::Callback;
 
-  EventQueue() = default;
-  EventQueue(const EventQueue&) = delete;
-  EventQueue& operator=(const EventQueue&) = delete;
+  HeapEventQueue() = default;
+  HeapEventQueue(const HeapEventQueue&) = delete;
+  HeapEventQueue& operator=(const HeapEventQueue&) = delete;
 
   template <class F>
   [[gnu::always_inline]] EventId Insert(Time t, F&& f) {
@@ -78,11 +82,23 @@ class EventQueue {
   // The 16-byte key, aligned so that a group of four is one cache line.
   struct alignas(16) Entry : EventKey {};
   static bool Less(const Entry& a, const Entry& b) { return EventKey::Less(a, b); }
-  static constexpr size_t kArity = 4;
   // Heap entry i is heap_[kPad + i]: the children of i, 4i+1..4i+4, are then
-  // heap_[4(i+1)..4(i+1)+3], bytes 64(i+1).. of a 64-byte aligned buffer.
+  // heap_[4(i+1)..4(i+1)+3], bytes 64(i+1).. of a 64-byte aligned buffer
+  // (8-ary: bytes 128(i+1).., two whole lines).
   static constexpr size_t kPad = kArity - 1;
-  static_assert(sizeof(Entry) * kArity == 64, "a group of children fills one cache line");
+  static_assert(sizeof(Entry) * kArity % 64 == 0, "a group of children fills whole cache lines");
+  // Index of the least of h[first .. first + k), branch-free (a tree of
+  // selects): with random times a branchy minimum mispredicts half the time.
+  template <size_t k>
+  [[gnu::always_inline]] static size_t MinOf(const Entry* h, size_t first) {
+    if constexpr (k == 1) {
+      return first;
+    } else {
+      const size_t a = MinOf<k / 2>(h, first);
+      const size_t b = MinOf<k / 2>(h, first + k / 2);
+      return Less(h[b], h[a]) ? b : a;
+    }
+  }
   template <class T>
   struct CacheLineAllocator {
     using value_type = T;
@@ -127,5 +143,11 @@ class EventQueue {
       std::vector<Entry, CacheLineAllocator<Entry>>(kPad);
   size_t stale_ = 0;
 };
+
+// The default: its children groups are one cache line each.
+using EventQueue = HeapEventQueue<4>;
+using EightAryEventQueue = HeapEventQueue<8>;
+extern template class HeapEventQueue<4>;
+extern template class HeapEventQueue<8>;
 
 }  // namespace swarmnet
