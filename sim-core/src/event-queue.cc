@@ -1,38 +1,19 @@
 #include "swarmnet/core/event-queue.h"
 
-#include <stdexcept>
-
 namespace swarmnet {
 
-uint32_t EventQueue::NewSlot() {
-  if (slot_count_ > kSlotMask) ThrowTooMany();
-  if (slot_count_ == chunks_.size() * kChunkSize) {
-    chunks_.push_back(std::make_unique<Slot[]>(kChunkSize));
-  }
-  return slot_count_++;
-}
-
-bool EventQueue::Cancel(EventId id) {
-  if (!IsPending(id)) return false;
-  Slot& s = SlotAt(id.slot);
-  s.order = 0;
-  s.fn.Reset();
-  free_.push_back(id.slot);
-  --live_;
+template <size_t kArity>
+bool HeapEventQueue<kArity>::Cancel(EventId id) {
+  if (!pool_.Cancel(id)) return false;
   ++stale_;
   // Keep the heap from filling with dead keys under cancel-heavy loads
   // (MAC timeouts are cancelled far more often than they fire).
-  if (stale_ > 1024 && stale_ > live_) PurgeStale();
+  if (stale_ > 1024 && stale_ > Size()) PurgeStale();
   return true;
 }
 
-void EventQueue::ThrowTooMany() {
-  throw std::length_error(
-      "EventQueue: more than 2^24 events pending at once or 2^40 events scheduled in one "
-      "simulation");
-}
-
-void EventQueue::HeapPop() {
+template <size_t kArity>
+void HeapEventQueue<kArity>::HeapPop() {
   // Floyd's bottom-up deletion: walk the hole at the root down to a leaf
   // along the smaller children (no comparison against the moved element on
   // the way), then sift the former last element up from there. It came from
@@ -49,9 +30,13 @@ void EventQueue::HeapPop() {
     if (first + kArity <= n) {
       // Branch-free min of four: with random times a branchy version
       // mispredicts about half the time.
-      const size_t b01 = first + static_cast<size_t>(Less(h[first + 1], h[first]));
-      const size_t b23 = first + 2 + static_cast<size_t>(Less(h[first + 3], h[first + 2]));
-      best = Less(h[b23], h[b01]) ? b23 : b01;
+      if constexpr (kArity == 4) {
+        const size_t b01 = first + static_cast<size_t>(Less(h[first + 1], h[first]));
+        const size_t b23 = first + 2 + static_cast<size_t>(Less(h[first + 3], h[first + 2]));
+        best = Less(h[b23], h[b01]) ? b23 : b01;
+      } else {
+        best = MinOf<kArity>(h, first);
+      }
     } else if (first < n) {
       best = first;
       for (size_t c = first + 1; c < n; ++c) best = Less(h[c], h[best]) ? c : best;
@@ -70,7 +55,8 @@ void EventQueue::HeapPop() {
   h[i] = last;
 }
 
-void EventQueue::SiftDown(size_t i) {
+template <size_t kArity>
+void HeapEventQueue<kArity>::SiftDown(size_t i) {
   // Child selection is written without data-dependent branches: with random
   // event times a branchy min-of-four mispredicts about half the time, and
   // that, not memory, dominated the hold-model profile. It repeats HeapPop's
@@ -84,9 +70,13 @@ void EventQueue::SiftDown(size_t i) {
     const size_t first = i * kArity + 1;
     size_t best;
     if (first + kArity <= n) {
-      const size_t b01 = first + static_cast<size_t>(Less(h[first + 1], h[first]));
-      const size_t b23 = first + 2 + static_cast<size_t>(Less(h[first + 3], h[first + 2]));
-      best = Less(h[b23], h[b01]) ? b23 : b01;
+      if constexpr (kArity == 4) {
+        const size_t b01 = first + static_cast<size_t>(Less(h[first + 1], h[first]));
+        const size_t b23 = first + 2 + static_cast<size_t>(Less(h[first + 3], h[first + 2]));
+        best = Less(h[b23], h[b01]) ? b23 : b01;
+      } else {
+        best = MinOf<kArity>(h, first);
+      }
     } else if (first < n) {
       best = first;
       for (size_t c = first + 1; c < n; ++c) best = Less(h[c], h[best]) ? c : best;
@@ -100,10 +90,11 @@ void EventQueue::SiftDown(size_t i) {
   h[i] = e;
 }
 
-void EventQueue::PurgeStale() {
+template <size_t kArity>
+void HeapEventQueue<kArity>::PurgeStale() {
   size_t out = kPad;
   for (size_t k = kPad; k < heap_.size(); ++k) {
-    if (!IsStale(heap_[k])) heap_[out++] = heap_[k];
+    if (!pool_.IsStale(heap_[k])) heap_[out++] = heap_[k];
   }
   heap_.resize(out);
   stale_ = 0;
@@ -111,19 +102,14 @@ void EventQueue::PurgeStale() {
   for (size_t i = (HeapSize() - 2) / kArity + 1; i-- > 0;) SiftDown(i);
 }
 
-void EventQueue::Clear() {
-  for (size_t k = kPad; k < heap_.size(); ++k) {
-    const Entry& e = heap_[k];
-    Slot& s = SlotAt(e.Slot());
-    if (s.order == e.order) {
-      s.order = 0;
-      s.fn.Reset();
-      free_.push_back(e.Slot());
-    }
-  }
+template <size_t kArity>
+void HeapEventQueue<kArity>::Clear() {
+  for (size_t k = kPad; k < heap_.size(); ++k) pool_.Discard(heap_[k]);
   heap_.resize(kPad);
-  live_ = 0;
   stale_ = 0;
 }
+
+template class HeapEventQueue<4>;
+template class HeapEventQueue<8>;
 
 }  // namespace swarmnet
