@@ -90,6 +90,12 @@ if(SWARMNET_BUILD_EXAMPLES)
     COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:swarm-connectivity> "-DARGS=--duration=6"
       -DEXPECT=0 "-DMATCH=snap +t_s +links.* 5 +5.0 +[0-9]+ +[1-9] .*snapshots [67], split into more than one component in [0-9]"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect-exit.cmake)
+  # The same from C++ with Algorithm 2 in band and the connectivity term on.
+  add_test(NAME examples.swarm-connectivity-inband-term
+    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:swarm-connectivity>
+      "-DARGS=--duration=6 --inband --connectivity-weight=1000 --lambda2-min=1"
+      -DEXPECT=0 "-DMATCH=snapshots [67], split into more than one component in [0-9]+, mean lambda2 [0-9]"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect-exit.cmake)
   add_test(NAME examples.swarm-connectivity-bad-threshold-exits-2
     COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:swarm-connectivity> -DARGS=--threshold=0
       -DEXPECT=2 -DMATCH=link_threshold -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect-exit.cmake)
