@@ -32,11 +32,11 @@ static_assert(std::is_same_v<size_t, uint64_t>,
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-using Ref = std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*,
-                         std::string*, Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*,
-                         ExchangeMode*, WifiStandard*, FaultKind*, InterferenceModel*,
-                         CaptureModel*, StepMethod*, RelayMode*, RelayPlannerKind*, RelayCriteria*,
-                         LinkPairs*>;
+using Ref =
+    std::variant<double*, int*, uint8_t*, uint16_t*, uint32_t*, uint64_t*, bool*, std::string*,
+                 Time*, Vec2*, std::vector<Vec2>*, std::vector<uint32_t>*, ExchangeMode*,
+                 WifiStandard*, FaultKind*, InterferenceModel*, CaptureModel*, StepMethod*,
+                 RelayMode*, RelayPlannerKind*, RelayCriteria*, LinkPairs*>;
 
 // Allowed interval of a number (closed unless *_open).
 struct Range {
@@ -642,19 +642,27 @@ void SetField(T& target, const Field<T>& f, const toml::node& n, const Source& s
           uint16_t bits = 0;
           for (size_t i = 0; i < a->size(); ++i) {
             const auto* name = a->get(i)->as_string();
-            const auto c = name == nullptr ? std::nullopt : ParseEnum<RelayCriterion>(name->get());
+            // The name's bit, 0 if it names no criterion (looked up in the
+            // table directly: through std::optional, GCC 12 at -O2 in a
+            // unity build warned that the payload may be uninitialized).
+            uint16_t bit = 0;
+            if (name != nullptr) {
+              for (const auto& e : EnumNames<RelayCriterion>::kTable) {
+                if (name->get() == e.name) bit = RelayCriteria::Bit(e.value);
+              }
+            }
             const std::string where = key + "[" + std::to_string(i) + "]";
-            if (!c) {
+            if (bit == 0) {
               Fail(src, a == &one ? &n : a->get(i), where,
                    (name == nullptr ? std::string("not a string")
                                     : "\"" + name->get() + "\" is not a criterion") +
                        "; allowed: one of \"" + CriterionChoices() + "\"");
             }
-            if ((bits & RelayCriteria::Bit(*c)) != 0) {
+            if ((bits & bit) != 0) {
               Fail(src, a == &one ? &n : a->get(i), where,
                    "\"" + name->get() + "\" is given twice; allowed: each criterion once");
             }
-            bits |= RelayCriteria::Bit(*c);
+            bits |= bit;
           }
           p->bits = bits;
         } else if constexpr (std::is_same_v<V, LinkPairs>) {
