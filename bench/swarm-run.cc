@@ -17,15 +17,17 @@ using namespace swarmnet;
 
 int main(int argc, char** argv) {
   int64_t vehicles = 40, seed = 1;
-  double duration = 3;
+  double duration = 3, reuse = 0;
   CommandLine cmd("one run of the swarm scenario, no database");
   cmd.Add("vehicles", "swarm.vehicles", vehicles);
   cmd.Add("duration", "simulated seconds", duration);
   cmd.Add("seed", "run.seed", seed);
+  cmd.Add("obstruction-reuse", "radio.obstruction_reuse_m (0 = exact)", reuse);
   cmd.Parse(argc, argv);
   SwarmScenario s =
       SwarmWorldScenario(static_cast<uint32_t>(vehicles), static_cast<uint64_t>(seed));
   s.duration = duration;
+  s.obstruction_reuse_m = reuse;
   const SwarmResult r = RunSwarmScenario(s);
   uint64_t rx = 0;
   for (const auto& f : r.flows) rx += f.rx_packets;

@@ -217,6 +217,15 @@ if(SWARMNET_BUILD_EXAMPLES AND SWARMNET_BUILD_VALIDATION)
   swarmnet_warnings(bianchi-table)
 endif()
 
+# The obstruction-reuse approximation's error and cost (docs/models/propagation.md,
+# scripts/obstruction-reuse-table); a small run in ctest checks that a reuse
+# distance too small to matter reproduces the exact powers.
+if(NOT SWARMNET_SANITIZE)
+  add_executable(obstruction-reuse-table validation/obstruction-reuse-table.cc)
+  target_link_libraries(obstruction-reuse-table PRIVATE swarmnet::experiment)
+  swarmnet_warnings(obstruction-reuse-table)
+endif()
+
 # The shadowing experiment (docs/EXPERIMENT-SHADOWING.md): scripts/relay-experiment
 # on 2 run numbers of 20 s gives every row and column finite, and each remedy's
 # runs do what its keys say (AVs from t = 0 and counted in the graph, requests

@@ -292,6 +292,7 @@ void SwarmScenario::Validate() const {
   ModelAccepts("controller.escape", [&] { (void)GradientStepper(st, escape); });
   NonNegative(log_distance_exponent, "radio.log_distance_exponent");
   NonNegative(shadowing_sigma_db, "radio.shadowing_sigma_db");
+  NonNegative(obstruction_reuse_m, "radio.obstruction_reuse_m");
   NonNegative(capture_margin_db, "radio.capture_margin_db");
   ModelAccepts("radio.tx_power_dbm", [&] {
     WifiPhyConfig phy;

@@ -115,6 +115,7 @@ Simulation& SwarmSimulation::Sim() { return state_->sim; }
 SwarmController& SwarmSimulation::Controller() { return *state_->ctl; }
 ConnectivityMonitor* SwarmSimulation::Connectivity() { return state_->connectivity.get(); }
 RelayService* SwarmSimulation::Relays() { return state_->relays; }
+WirelessChannel& SwarmSimulation::Channel() { return *state_->air; }
 
 SwarmResult RunSwarmScenario(const SwarmScenario& sc, const SwarmProgress& progress) {
   return SwarmSimulation(sc).Run(progress);
@@ -173,6 +174,7 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   channel.log_distance_reference_loss_db = sc.reference_loss_db;
   channel.shadowing_sigma_db = sc.shadowing_sigma_db;
   channel.obstacles = sc.obstruction ? &world.Obstacles() : nullptr;
+  channel.channel.obstruction_reuse_m = sc.obstruction_reuse_m;
   WifiHelper wifi;
   wifi.standard = sc.standard;
   wifi.rate_mbps = sc.data_rate_mbps;

@@ -272,7 +272,8 @@ TEST(ScenarioFile, EffectiveParamsListsEveryDocumentedKey) {
     // connectivity term's only when its weight is > 0 (ConnectivityKeys...).
     const bool hidden = key.rfind("swarm.", 0) == 0 ||
                         key.rfind("controller.terms.connectivity.", 0) == 0 ||
-                        key == "controller.weights.connectivity";
+                        key == "controller.weights.connectivity" ||
+                        key == "radio.obstruction_reuse_m";
     EXPECT_EQ(names.count(key), hidden ? 0u : 1u) << key;
   }
   EXPECT_EQ(names.size(), params.size()) << "duplicate parameter names";

@@ -232,6 +232,9 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
        "Fresnel-zone diffraction loss from the obstacles"},
       {"radio.shadowing_sigma_db", SN_REF(S, s.shadowing_sigma_db), kNonNegative,
        "log-normal shadowing standard deviation [dB]"},
+      {"radio.obstruction_reuse_m", SN_REF(S, s.obstruction_reuse_m), kNonNegative,
+       "keep a link's obstruction loss while both ends stay this close [m]; an approximation "
+       "for large swarms, 0 = exact on every packet (printed only when > 0)"},
       {"radio.rts_cts", SN_REF(S, s.rts_cts), kAny, "RTS/CTS before unicast data"},
       {"radio.interference", SN_REF(S, s.interference), kAny,
        "how interference enters the SINR (docs/models/wifi-phy.md)"},
@@ -868,6 +871,8 @@ bool Printed(const SwarmScenario& s, std::string_view key) {
                                       key.rfind("controller.terms.connectivity.", 0) == 0)) {
     return false;
   }
+  // Likewise the obstruction-reuse approximation, only when it is on.
+  if (s.obstruction_reuse_m == 0 && key == "radio.obstruction_reuse_m") return false;
   if (s.swarm.vehicles == 0) return key.rfind("swarm.", 0) != 0;
   return !IsGenerated(key);
 }

@@ -16,8 +16,13 @@ WirelessChannel::WirelessChannel(Simulation& sim, std::unique_ptr<PropagationLos
       loss_(std::move(loss)),
       delay_(delay),
       config_(config),
-      cacheable_(loss_ != nullptr && loss_->IsCacheable()) {
+      cacheable_(loss_ != nullptr && loss_->IsCacheable()),
+      reusing_(cacheable_ && config_.obstruction_reuse_m > 0 && loss_->HasReusableTerms()) {
   if (loss_ == nullptr) throw std::invalid_argument("WirelessChannel: a loss chain is required");
+  if (!(config_.obstruction_reuse_m >= 0) || !std::isfinite(config_.obstruction_reuse_m)) {
+    throw std::invalid_argument(
+        "WirelessChannelConfig: obstruction_reuse_m must be finite and >= 0 m (0 = off)");
+  }
   loss_version_ = loss_->StateVersion();
   if (!(config_.refresh_drift_m > 0)) {
     throw std::invalid_argument("WirelessChannelConfig: refresh_drift_m must be > 0 m");
@@ -37,6 +42,8 @@ void WirelessChannel::Attach(WifiPhy& phy, MobilityModel& mobility, double anten
   const size_t i = ends_.size();
   const Vec2 p = mobility.Position(sim_.Now());
   ends_.push_back(End{&phy, &mobility, antenna_height_m, nullptr, p, mobility.MaxSpeed() == 0});
+  ends_.back().node_id = phy.NodeId();
+  ends_.back().rx_gain_db = phy.Config().rx_gain_db;
   index_[&phy] = i;
   phy.AttachChannel(this);
   max_speed_ = std::max(max_speed_, mobility.MaxSpeed());
@@ -123,8 +130,8 @@ LinkEnds WirelessChannel::Link(size_t tx, size_t rx, Vec2 ptx, Vec2 prx) const {
                   prx,
                   ends_[tx].height_m,
                   ends_[rx].height_m,
-                  ends_[tx].phy->NodeId(),
-                  ends_[rx].phy->NodeId(),
+                  ends_[tx].node_id,
+                  ends_[rx].node_id,
                   ends_[tx].altitude_m,
                   ends_[rx].altitude_m};
 }
@@ -137,7 +144,40 @@ double WirelessChannel::LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx, dou
   bool found = false;
   LinkLossCache::Entry& c =
       loss_cache_.Find(static_cast<uint32_t>(tx), static_cast<uint32_t>(rx), &found);
-  if (found && c.tx == ptx && c.rx == prx) {
+  const bool bounding = std::isfinite(enough_db);
+  if (reusing_) {
+    // The obstruction part is kept while both ends stay near where it was
+    // computed; the distance law follows every step, so a hit costs the
+    // distance law alone. A part that is only a bound (the link was below
+    // the floor) decides only "below the floor" again; otherwise the link
+    // is evaluated afresh, as on a miss.
+    const double r2 = config_.obstruction_reuse_m * config_.obstruction_reuse_m;
+    if (found && c.has_reusable && DistanceSquared(ptx, c.tx_at) <= r2 &&
+        DistanceSquared(prx, c.rx_at) <= r2) {
+      const double loss = loss_->LossDbReusing(link, frequency_hz_, c.reusable_db);
+      if (!c.lower_bound) {
+        ++counters_.loss_cache_hits;
+        return loss;
+      }
+      if (bounding && loss >= enough_db) {
+        ++counters_.loss_cache_hits;
+        *exact = false;
+        return loss;
+      }
+    }
+    ++counters_.loss_cache_misses;
+    c.tx_at = ptx;
+    c.rx_at = prx;
+    c.has_reusable = true;
+    if (bounding) {
+      c.loss_db = loss_->LossBoundDb(link, frequency_hz_, enough_db, exact, &c.reusable_db);
+    } else {
+      c.loss_db = loss_->LossDb(link, frequency_hz_, &c.reusable_db);
+    }
+    c.lower_bound = !*exact;
+    return c.loss_db;
+  }
+  if (found && c.tx_at == ptx && c.rx_at == prx) {
     // A bounded entry is a hit too: the link is where it was when bounded.
     ++counters_.loss_cache_hits;
     if (!c.lower_bound) return c.loss_db;
@@ -150,8 +190,8 @@ double WirelessChannel::LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx, dou
     return c.loss_db;
   }
   ++counters_.loss_cache_misses;
-  c.tx = ptx;
-  c.rx = prx;
+  c.tx_at = ptx;
+  c.rx_at = prx;
   if (std::isfinite(enough_db)) {
     c.loss_db = loss_->LossBoundDb(link, frequency_hz_, enough_db, exact);
   } else {
@@ -162,17 +202,20 @@ double WirelessChannel::LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx, dou
 }
 
 double WirelessChannel::ExactLinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx) {
-  const double loss = loss_->LossDb(Link(tx, rx, ptx, prx), frequency_hz_);
-  if (cacheable_) {
-    bool found = false;
-    LinkLossCache::Entry& c =
-        loss_cache_.Find(static_cast<uint32_t>(tx), static_cast<uint32_t>(rx), &found);
-    c.tx = ptx;
-    c.rx = prx;
-    c.loss_db = loss;
-    c.lower_bound = false;
+  if (!cacheable_) return loss_->LossDb(Link(tx, rx, ptx, prx), frequency_hz_);
+  bool found = false;
+  LinkLossCache::Entry& c =
+      loss_cache_.Find(static_cast<uint32_t>(tx), static_cast<uint32_t>(rx), &found);
+  c.tx_at = ptx;
+  c.rx_at = prx;
+  c.lower_bound = false;
+  if (reusing_) {
+    c.has_reusable = true;
+    c.loss_db = loss_->LossDb(Link(tx, rx, ptx, prx), frequency_hz_, &c.reusable_db);
+  } else {
+    c.loss_db = loss_->LossDb(Link(tx, rx, ptx, prx), frequency_hz_);
   }
-  return loss;
+  return c.loss_db;
 }
 
 double WirelessChannel::RxPowerDbm(const WifiPhy& tx, const WifiPhy& rx, double tx_power_dbm) {
@@ -245,7 +288,7 @@ void WirelessChannel::Transmit(WifiPhy& sender, const PpduRef& ppdu) {
     // the same expression (the bound is at most the loss, so the received
     // power formed from it is at least the exact one). When the bound does
     // not decide, the exact loss does, as if there had been no bound.
-    const double gain = e.phy->Config().rx_gain_db;
+    const double gain = e.rx_gain_db;
     const double budget = eirp + gain - config_.delivery_floor_dbm;
     bool exact;
     double rx_dbm = eirp + gain - LinkLossDb(t, r, ptx, prx, budget + 1e-6, &exact);

@@ -49,6 +49,55 @@ double PropagationLossChain::LossBoundDb(const LinkEnds& link, double frequency_
   return std::max(sum, min_total_loss_db_);
 }
 
+double PropagationLossChain::LossDb(const LinkEnds& link, double frequency_hz,
+                                    double* reusable_db) const {
+  double sum = 0, reusable = 0;
+  for (const auto& term : terms_) {
+    const double loss = term->LossDb(link, frequency_hz);
+    if (term->ReusableNearby()) reusable += loss;
+    sum += loss;
+  }
+  *reusable_db = reusable;
+  return std::max(sum, min_total_loss_db_);
+}
+
+double PropagationLossChain::LossBoundDb(const LinkEnds& link, double frequency_hz,
+                                         double enough_db, bool* exact, double* reusable_db) const {
+  double sum = 0, reusable = 0;
+  *exact = true;
+  for (const auto& term : terms_) {
+    bool term_exact;
+    const double loss = term->LossBoundDb(link, frequency_hz, enough_db - sum, &term_exact);
+    if (term->ReusableNearby()) reusable += loss;
+    sum += loss;
+    *exact = *exact && term_exact;
+  }
+  *reusable_db = reusable;
+  return std::max(sum, min_total_loss_db_);
+}
+
+double PropagationLossChain::LossDbReusing(const LinkEnds& link, double frequency_hz,
+                                           double reusable_db) const {
+  // The reusable terms' sum enters where the first of them would: with one
+  // such term (the obstruction) the additions are those LossDb makes.
+  double sum = 0;
+  bool added = false;
+  for (const auto& term : terms_) {
+    if (!term->ReusableNearby()) {
+      sum += term->LossDb(link, frequency_hz);
+    } else if (!added) {
+      sum += reusable_db;
+      added = true;
+    }
+  }
+  return std::max(sum, min_total_loss_db_);
+}
+
+bool PropagationLossChain::HasReusableTerms() const {
+  return std::any_of(terms_.begin(), terms_.end(),
+                     [](const auto& term) { return term->ReusableNearby(); });
+}
+
 double PropagationLossChain::MinLossDb(const LinkBound& bound) const {
   double sum = 0;
   for (const auto& term : terms_) sum += term->MinLossDb(bound);

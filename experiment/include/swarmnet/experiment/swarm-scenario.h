@@ -200,6 +200,10 @@ struct SwarmScenario {
   double reference_loss_db = 46.6777;
   bool obstruction = true;  // Fresnel-zone loss from the obstacles
   double shadowing_sigma_db = 0;
+  // > 0: reuse a link's obstruction loss while both ends stay within this
+  // distance [m] (WirelessChannelConfig::obstruction_reuse_m, an
+  // approximation for large swarms); 0: exact on every packet.
+  double obstruction_reuse_m = 0;
   bool rts_cts = false;
   // The PHY's collision model (WifiPhyConfig; docs/models/wifi-phy.md).
   InterferenceModel interference = WifiPhyConfig{}.interference;

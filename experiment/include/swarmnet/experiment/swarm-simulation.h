@@ -106,6 +106,7 @@ using SwarmProgress = std::function<void(uint32_t, double)>;
 class SwarmController;
 class Simulation;
 class ConnectivityMonitor;
+class WirelessChannel;
 
 // The built simulation, for scripts and tests that want to connect trace
 // sources (controller, DSR, MAC) before running:
@@ -129,6 +130,9 @@ class SwarmSimulation {
   // The aerial relays and command center (relays.mode != none), null
   // otherwise: connect to its `planned` trace for each placement's input.
   RelayService* Relays();
+  // The one wireless channel every node shares: connect to its `delivery`
+  // trace, read its counters, InspectLink.
+  WirelessChannel& Channel();
   // Runs to the end (time limit or mission over) and collects. Once.
   SwarmResult Run(const SwarmProgress& progress = {});
 

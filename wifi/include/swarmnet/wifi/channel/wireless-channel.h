@@ -44,6 +44,14 @@ struct WirelessChannelConfig {
   // Moving nodes: how far (m) the fastest node may drift before the grid is
   // refreshed; queries are widened by the drift so no receiver is missed.
   double refresh_drift_m = 10;
+  // An approximation, off (0) by default: > 0 keeps a link's obstruction
+  // loss (the chain's ReusableNearby() terms) while both of its ends stay
+  // within this distance (m) of where it was computed; the distance law and
+  // the other terms are evaluated at every packet as always. It trades an
+  // error in the obstruction loss (measured in docs/models/propagation.md,
+  // "Reusing the obstruction loss") for not redoing the Fresnel-zone
+  // construction on every packet of a moving swarm.
+  double obstruction_reuse_m = 0;
 };
 
 class WirelessChannel : public Channel, public SimObject {
@@ -125,6 +133,10 @@ class WirelessChannel : public Channel, public SimObject {
     Vec2 binned;              // position the grid holds
     bool stationary = false;  // MaxSpeed() == 0: `binned` is the current position
     double altitude_m = 0;    // platform altitude; 0: on the ground
+    // Copies of the PHY's (fixed) node id and receive gain: the delivery loop
+    // reads them for every candidate without touching the PHY object.
+    uint32_t node_id = 0;
+    double rx_gain_db = 0;
   };
   size_t IndexOf(const WifiPhy& phy) const;
   LinkEnds Link(size_t tx, size_t rx, Vec2 ptx, Vec2 prx) const;
@@ -146,6 +158,7 @@ class WirelessChannel : public Channel, public SimObject {
   ConstantSpeedPropagationDelay delay_;
   WirelessChannelConfig config_;
   bool cacheable_;
+  bool reusing_;               // obstruction_reuse_m > 0 and the chain has reusable terms
   uint64_t loss_version_ = 0;  // loss_->StateVersion() the cached losses belong to
   double frequency_hz_ = 0;
 

@@ -1,8 +1,13 @@
 // Per-link loss memo for the channel: (tx index, rx index) -> the loss last
-// computed and the two positions it was computed at. An open-addressing
-// table with linear probing in one flat array: a lookup is usually one cache
-// line, where a node-based std::unordered_map costs two or three misses (it
-// dominated broadcast delivery in 10 000-node networks; docs/PERFORMANCE.md).
+// computed and the two positions it was computed at.
+//
+// One small open-addressing table (linear probing, one flat array) per
+// transmitter: a transmission looks up every candidate receiver of one
+// transmitter, so its lookups stay in that transmitter's few kilobytes
+// instead of jumping around one table of all N x neighbours links (tens of
+// megabytes at 400 nodes, a cache miss per lookup; docs/PERFORMANCE.md). A
+// node-based std::unordered_map was slower still (it dominated broadcast
+// delivery in 10 000-node networks).
 #pragma once
 
 #include <algorithm>
@@ -16,62 +21,81 @@ namespace swarmnet {
 class LinkLossCache {
  public:
   struct Entry {
-    uint64_t key = kEmpty;
-    Vec2 tx, rx;
-    double loss_db = 0;
+    uint32_t key = kEmpty;  // the receiver's index
     // loss_db is only a lower bound of the link's loss, enough to know the
     // link was below the delivery floor (PropagationLossModel::LossBoundDb).
     bool lower_bound = false;
+    // With obstruction reuse on (WirelessChannelConfig::obstruction_reuse_m):
+    // reusable_db holds the reusable terms' sum at tx, rx.
+    bool has_reusable = false;
+    Vec2 tx_at, rx_at;  // where the ends were
+    double loss_db = 0;
+    double reusable_db = 0;
   };
 
-  // The entry for (tx, rx), inserted empty-valued (key set, positions NaN)
-  // if absent; `*found` says which.
+  // The entry for (tx, rx), inserted empty-valued if absent; `*found` says
+  // which.
   Entry& Find(uint32_t tx, uint32_t rx, bool* found) {
-    if ((size_ + 1) * 2 > slots_.size()) Grow();
-    const uint64_t key = (static_cast<uint64_t>(tx) << 32) | rx;
-    size_t i = Hash(key) & (slots_.size() - 1);
-    for (;;) {
-      Entry& e = slots_[i];
-      if (e.key == key) {
-        *found = true;
-        return e;
-      }
-      if (e.key == kEmpty) {
-        e.key = key;
-        ++size_;
-        *found = false;
-        return e;
-      }
-      i = (i + 1) & (slots_.size() - 1);
-    }
+    if (tx >= tables_.size()) tables_.resize(tx + 1);
+    return tables_[tx].Find(rx, found, &size_);
   }
   size_t Size() const { return size_; }
-  // Forgets every entry, keeping the table's capacity.
+  // Forgets every entry, keeping the tables' capacity.
   void Clear() {
-    std::fill(slots_.begin(), slots_.end(), Entry{});
+    for (Table& t : tables_) t.Clear();
     size_ = 0;
   }
 
  private:
-  static constexpr uint64_t kEmpty = ~uint64_t{0};
-  static uint64_t Hash(uint64_t k) {
-    k ^= k >> 33;
-    k *= 0xff51afd7ed558ccdull;
-    k ^= k >> 33;
-    return k;
-  }
-  void Grow() {
-    std::vector<Entry> old = std::move(slots_);
-    slots_.assign(old.empty() ? 64 : old.size() * 2, Entry{});
-    size_ = 0;
-    for (const Entry& e : old) {
-      if (e.key == kEmpty) continue;
-      bool found;
-      Entry& n = Find(static_cast<uint32_t>(e.key >> 32), static_cast<uint32_t>(e.key), &found);
-      n = e;
+  static constexpr uint32_t kEmpty = ~uint32_t{0};
+  class Table {
+   public:
+    Entry& Find(uint32_t rx, bool* found, size_t* total) {
+      if ((size_ + 1) * 2 > slots_.size()) Grow();
+      size_t i = Hash(rx) & (slots_.size() - 1);
+      for (;;) {
+        Entry& e = slots_[i];
+        if (e.key == rx) {
+          *found = true;
+          return e;
+        }
+        if (e.key == kEmpty) {
+          e.key = rx;
+          ++size_;
+          ++*total;
+          *found = false;
+          return e;
+        }
+        i = (i + 1) & (slots_.size() - 1);
+      }
     }
-  }
-  std::vector<Entry> slots_;
+    void Clear() {
+      std::fill(slots_.begin(), slots_.end(), Entry{});
+      size_ = 0;
+    }
+
+   private:
+    static uint32_t Hash(uint32_t k) {
+      k ^= k >> 16;
+      k *= 0x7feb352du;
+      k ^= k >> 15;
+      return k;
+    }
+    void Grow() {
+      std::vector<Entry> old = std::move(slots_);
+      slots_.assign(old.empty() ? 16 : old.size() * 2, Entry{});
+      size_ = 0;
+      size_t ignored = 0;
+      for (const Entry& e : old) {
+        if (e.key == kEmpty) continue;
+        bool found;
+        Find(e.key, &found, &ignored) = e;
+      }
+    }
+    std::vector<Entry> slots_;
+    size_t size_ = 0;
+  };
+  std::vector<Table> tables_;
   size_t size_ = 0;
 };
 

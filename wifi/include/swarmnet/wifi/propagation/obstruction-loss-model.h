@@ -39,6 +39,9 @@ class ObstructionLossModel final : public PropagationLossModel {
   // whole Deygout construction once the loss is known to reach enough_db).
   double LossBoundDb(const LinkEnds& link, double frequency_hz, double enough_db,
                      bool* exact) const override;
+  // Diffraction changes on the scale of the Fresnel-zone radius (metres at
+  // tens of metres of link), not with every centimetre an end moves.
+  bool ReusableNearby() const override { return true; }
   uint64_t StateVersion() const override { return obstruction_->ObstaclesVersion(); }
   const char* Name() const override { return "fresnel-obstruction"; }
 

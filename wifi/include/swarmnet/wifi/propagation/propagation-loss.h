@@ -101,6 +101,15 @@ class PropagationLossModel {
     return LossDb(link, frequency_hz);
   }
 
+  // True for a term whose loss changes only when an end moves by a good part
+  // of the link's first Fresnel-zone radius (obstruction by the obstacles),
+  // unlike a distance law, which changes with every step. A channel set to
+  // reuse such terms (WirelessChannelConfig::obstruction_reuse_m > 0, an
+  // approximation, off by default) keeps their sum while both ends stay
+  // within that distance of where it was computed and re-evaluates only the
+  // other terms (docs/models/propagation.md, "Reusing the obstruction loss").
+  virtual bool ReusableNearby() const { return false; }
+
   // False when the loss can change while both ends stay put (a fresh random
   // draw per packet): the channel must then evaluate it on every packet.
   virtual bool IsCacheable() const { return true; }
@@ -148,6 +157,19 @@ class PropagationLossChain final : public PropagationLossModel {
   // sum is formed as in LossDb, so a bound is never above the exact total.
   double LossBoundDb(const LinkEnds& link, double frequency_hz, double enough_db,
                      bool* exact) const override;
+  // LossDb, and the sum of its ReusableNearby() terms into *reusable_db
+  // (0 when there are none).
+  double LossDb(const LinkEnds& link, double frequency_hz, double* reusable_db) const;
+  // LossBoundDb, and the same sum of the ReusableNearby() terms' parts of
+  // it into *reusable_db (a bound of theirs when *exact is false).
+  double LossBoundDb(const LinkEnds& link, double frequency_hz, double enough_db, bool* exact,
+                     double* reusable_db) const;
+  // LossDb with the ReusableNearby() terms' sum taken as `reusable_db` (from
+  // the call above at nearby positions) instead of evaluated: the other
+  // terms are evaluated for `link`, added in the same order, and floored.
+  double LossDbReusing(const LinkEnds& link, double frequency_hz, double reusable_db) const;
+  // True when some term is ReusableNearby().
+  bool HasReusableTerms() const;
   // As above, and writes term i's own loss into (*per_term)[i] (resized to
   // Size(); reuses its capacity, so a diagnostic loop allocates once). The
   // total differs from the sum of the breakdown only when the floor applies.
