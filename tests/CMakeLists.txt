@@ -218,12 +218,16 @@ if(SWARMNET_BUILD_EXAMPLES AND SWARMNET_BUILD_VALIDATION)
 endif()
 
 # The obstruction-reuse approximation's error and cost (docs/models/propagation.md,
-# scripts/obstruction-reuse-table); a small run in ctest checks that a reuse
-# distance too small to matter reproduces the exact powers.
+# scripts/obstruction-reuse-table); a small run in ctest checks that the exact
+# row has no error and that 0.1 m reuses and is approximate.
 if(NOT SWARMNET_SANITIZE)
   add_executable(obstruction-reuse-table validation/obstruction-reuse-table.cc)
   target_link_libraries(obstruction-reuse-table PRIVATE swarmnet::experiment)
   swarmnet_warnings(obstruction-reuse-table)
+  add_test(NAME validation.obstruction-reuse-table
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/obstruction-reuse-check.sh
+      $<TARGET_FILE:obstruction-reuse-table>)
+  set_tests_properties(validation.obstruction-reuse-table PROPERTIES LABELS validation TIMEOUT 300)
 endif()
 
 # The shadowing experiment (docs/EXPERIMENT-SHADOWING.md): scripts/relay-experiment

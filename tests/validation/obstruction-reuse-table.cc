@@ -58,6 +58,17 @@ double HalfWidth(const std::vector<double>& v) {
   return t * std::sqrt(ss / static_cast<double>(n - 1) / static_cast<double>(n));
 }
 
+// "mean ± half-width", or the mean alone from one run.
+std::string MeanText(const std::vector<double>& v, int digits) {
+  char buf[64];
+  if (v.size() < 2) {
+    std::snprintf(buf, sizeof buf, "%.*f", digits, Mean(v));
+  } else {
+    std::snprintf(buf, sizeof buf, "%.*f ± %.*f", digits, Mean(v), digits, HalfWidth(v));
+  }
+  return buf;
+}
+
 std::string Label(double x) {
   if (x == 0) return "0 (exact)";
   char buf[32];
@@ -143,11 +154,9 @@ int main(int argc, char** argv) {
     const double mx =
         r.abs_err_db.empty() ? NAN : *std::max_element(r.abs_err_db.begin(), r.abs_err_db.end());
     std::printf(
-        "| %s | %.0f | %.1f %% | %.3f dB | %.3f dB | %.3f dB | %.2f dB | %.2f %% | %.1f ± %.1f | "
-        "%.2f ± %.2f |\n",
-        Label(x).c_str(), Mean(r.deliveries),
-        100 * Mean(r.hit_rate), med, p95, p99, mx, 100 * share, Mean(r.flow_rx),
-        HalfWidth(r.flow_rx), Mean(r.cpu_s), HalfWidth(r.cpu_s));
+        "| %s | %.0f | %.1f %% | %.3f dB | %.3f dB | %.3f dB | %.2f dB | %.2f %% | %s | %s |\n",
+        Label(x).c_str(), Mean(r.deliveries), 100 * Mean(r.hit_rate), med, p95, p99, mx,
+        100 * share, MeanText(r.flow_rx, 1).c_str(), MeanText(r.cpu_s, 2).c_str());
     std::fflush(stdout);
   }
   return 0;
