@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -121,6 +122,89 @@ TEST(RunSpecKey, ContentDigestIsPartOfTheKey) {
   EXPECT_EQ(a.Key(), b.Key() + "|content=0123456789abcdef");
   b.content = a.content;
   EXPECT_EQ(a.Key(), b.Key());
+}
+}  // namespace
+}  // namespace swarmnet::results
+
+namespace swarmnet::results {
+namespace {
+// Every field and every row type set, none at its default, so a field the
+// binary form dropped or confused with its neighbour shows in SameRecord.
+RunRecord EveryField() {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  RunRecord r;
+  r.scenario = "fig2";
+  r.algorithm = "alg2";
+  r.status = "failed";
+  r.error = std::string("with \0 inside and \xff", 20);
+  r.seed = 0xFFFFFFFFFFFFFFFFull;
+  r.run = 42;
+  r.sim_time_s = 10.5;
+  r.wall_time_s = nan;
+  r.events = 987654321012ull;
+  r.started_at = "2026-12-18T11:00:00Z";
+  r.swarmnet_version = "1.2.3";
+  r.params = {{"controller.algorithm", "2"}, {"", ""}};
+  r.flows = {{1, 2, 3, 4, 5, 6, nan}, {-7, 8, 9, 10, 11, 12, 0.25}};
+  r.flow_snapshots = {{1, 2, 3.5, 4.5, 5, nan}};
+  r.trajectories = {{1, 2, 3.5, -4.5, 5.5, false}, {6, 7, 8, 9, 10, true}};
+  r.vehicle_events = {{3, 1.5, "destroyed"}};
+  r.node_stats = {{4, "mac", "retries", 17.5}, {5, "", "x", nan}};
+  r.world = {{"polygon", 9, 1.5, 2.5, 3.5, "0 0,10 0,10 10"}};
+  r.faults = {{1, "drop", -1, 2, 3, 4.5, -1, 0.5, 7, 1e-5, true, 11, 12, 13, 14, 15, 16}};
+  r.link_snapshots = {{1, 2, 3, 0.5, 0.25, 12.5, nan, 80.5, 3.5, true, false}};
+  r.connectivity = {{1, 2.5, 3, 4, 5, 6, 0.75, nan, 7, 8}};
+  r.articulation_points = {{3, 4}, {5, 6}};
+  r.route_snapshots = {{1, 2, -1, ""}, {3, 4, 2, "0 2 5"}};
+  r.knowledge_snapshots = {{1, 2, 3, 4.5, nan}};
+  r.threat_snapshots = {{1, 2, 3.5, 4.5, 5.5}};
+  r.relay_events = {{1.5, "dispatch", 7, 2.5, 3.5}};
+  r.relay_nodes = {{7, 30.5, 120.25, 40.5, 99}};
+  return r;
+}
+
+TEST(RunRecordBinary, RoundTripsEveryFieldIncludingNaN) {
+  const RunRecord r = EveryField();
+  const RunRecord back = DecodeRunRecord(EncodeRunRecord(r));
+  EXPECT_TRUE(SameRecord(r, back));
+  EXPECT_EQ(back.error.size(), 20u);
+  EXPECT_TRUE(std::isnan(back.wall_time_s));
+  EXPECT_TRUE(SameRecord(FullRecord(), DecodeRunRecord(EncodeRunRecord(FullRecord()))));
+  EXPECT_TRUE(SameRecord(RunRecord{}, DecodeRunRecord(EncodeRunRecord(RunRecord{}))));
+  // What the JSON form carries, the binary form carries too.
+  EXPECT_EQ(ToJson(back), ToJson(r));
+}
+
+TEST(RunRecordBinary, EveryFieldMatters) {
+  // Each change to one field changes the bytes: nothing is left out.
+  const std::string base = EncodeRunRecord(EveryField());
+  RunRecord r = EveryField();
+  r.relay_nodes[0].frames = 98;
+  EXPECT_NE(EncodeRunRecord(r), base);
+  r = EveryField();
+  r.faults[0].ups = 17;
+  EXPECT_NE(EncodeRunRecord(r), base);
+  r = EveryField();
+  r.link_snapshots[0].bridge = true;
+  EXPECT_NE(EncodeRunRecord(r), base);
+  EXPECT_FALSE(SameRecord(DecodeRunRecord(EncodeRunRecord(r)), EveryField()));
+}
+
+TEST(RunRecordBinary, DamagedBytesThrowInsteadOfReadingPastTheEnd) {
+  const std::string bytes = EncodeRunRecord(EveryField());
+  // Every truncation is refused.
+  for (size_t n = 0; n < bytes.size(); ++n)
+    EXPECT_THROW(DecodeRunRecord(std::string_view(bytes).substr(0, n)), std::runtime_error) << n;
+  EXPECT_THROW(DecodeRunRecord(bytes + "x"), std::runtime_error);
+  EXPECT_THROW(DecodeRunRecord(ToJson(EveryField())), std::runtime_error);
+  std::string bad = bytes;
+  bad[0] = 'X';
+  EXPECT_THROW(DecodeRunRecord(bad), std::runtime_error);
+  // A count of 2^60 rows is refused before anything is allocated for it.
+  std::string huge = EncodeRunRecord(RunRecord{});
+  const uint64_t count = uint64_t{1} << 60;  // relay_nodes, the last count
+  std::memcpy(huge.data() + huge.size() - sizeof count, &count, sizeof count);
+  EXPECT_THROW(DecodeRunRecord(huge), std::runtime_error);
 }
 }  // namespace
 }  // namespace swarmnet::results

@@ -28,7 +28,7 @@ namespace {
 //   coordinator -> worker: an 8-byte spec index, "run this one"; shutting
 //     down its sending side means "no more runs", and the worker leaves;
 //   worker -> coordinator: an 8-byte length, then that many bytes of
-//     EncodeRunRecord (RecordCodec), once per index received.
+//     the record's encoding (RecordCodec), once per index received.
 constexpr size_t kHeader = sizeof(uint64_t);
 
 struct Worker {
@@ -184,6 +184,11 @@ results::RunRecord Decode(const results::RunSpec& spec, std::string_view payload
 }
 
 }  // namespace
+
+RecordCodec BinaryRecordCodec() {
+  return {.encode = [](const results::RunRecord& r) { return results::EncodeRunRecord(r); },
+          .decode = [](std::string_view s) { return results::DecodeRunRecord(s); }};
+}
 
 RecordCodec JsonRecordCodec() {
   return {.encode = [](const results::RunRecord& r) { return results::ToJson(r); },

@@ -39,13 +39,16 @@ struct RecordCodec {
   std::function<std::string(const results::RunRecord&)> encode;
   std::function<results::RunRecord(std::string_view)> decode;
 };
-// ToJson / RunRecordFromJson.
+// EncodeRunRecord / DecodeRunRecord (the default: a tenth of JSON's decoding
+// time in the coordinator, docs/PERFORMANCE.md) and ToJson /
+// RunRecordFromJson.
+RecordCodec BinaryRecordCodec();
 RecordCodec JsonRecordCodec();
 
 void RunInWorkerProcesses(const std::vector<results::RunSpec>& specs,
                           const std::vector<size_t>& indices, int jobs, const RunFn& run_fn,
                           const std::string& swarmnet_version, const ResultFn& on_result,
-                          const RecordCodec& codec = JsonRecordCodec());
+                          const RecordCodec& codec = BinaryRecordCodec());
 
 // Why a worker produced no record, from its waitpid status: "worker died:
 // signal 6 (Aborted)" or "worker exited with status 3 without a record".

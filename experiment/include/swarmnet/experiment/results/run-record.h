@@ -166,6 +166,16 @@ std::string ToJson(const RunRecord& record);
 // Throws std::runtime_error naming the missing or mistyped field.
 RunRecord RunRecordFromJson(std::string_view json);
 
+// The compact binary form the sweep's worker pool sends from a worker to
+// the coordinator (detail/worker-processes.h): every field in declaration
+// order, numbers in the machine's own byte order, so only for two processes
+// of one program (MPI ranks, which may be different builds on different
+// machines, send JSON). Decode checks a magic, a format number, every
+// length against the bytes left and that nothing trails, and throws
+// std::runtime_error otherwise; a round trip keeps every field (NaN too).
+std::string EncodeRunRecord(const RunRecord& record);
+RunRecord DecodeRunRecord(std::string_view bytes);
+
 // Field-by-field equality with NaN == NaN (what a round trip preserves).
 bool SameRecord(const RunRecord& a, const RunRecord& b);
 
