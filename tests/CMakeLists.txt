@@ -277,6 +277,13 @@ if(TARGET swarmnet)
     $<TARGET_FILE:swarmnet> ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-resume-sweep.toml)
   set_tests_properties(sweep.kill-resume PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 600)
 
+  # The worker pool: -j 1 = -j 2 = -j 3 table by table; SIGKILL of the
+  # coordinator then resume, and of one worker then --retry-failed, give the
+  # uninterrupted sweep's database.
+  add_test(NAME sweep.worker-pool COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep-pool.sh
+    $<TARGET_FILE:swarmnet> ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-resume-sweep.toml)
+  set_tests_properties(sweep.worker-pool PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 600)
+
   # SIGKILL at 16 + 16 seeded random points of `swarmnet run` and `swarmnet
   # sweep`: integrity_check, no half-written run, resume completes exactly.
   add_test(NAME sweep.kill-random COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiment/kill-random.sh
@@ -401,7 +408,7 @@ set_tests_properties(architecture.layering architecture.layering-catches-violati
 # its measured times take over.
 set(swarmnet_test_costs
   browser.replay-swarm1000=95 docs.examples=90 sweep.kill-random=90 cli.swarmnet-merge=20
-  sweep.kill-resume=18 cli.swarmnet-commands=15 pcap.tshark-decodes-dsr=14
+  sweep.kill-resume=18 sweep.worker-pool=25 cli.swarmnet-commands=15 pcap.tshark-decodes-dsr=14
   install.out-of-tree-script=13 browser.replay-fig2=12 browser.replay-relays=8
   cli.swarm-scenario=8 bad-input.sweep.product-too-large=6 mpi.sweep=6 mpi.swarmnet-sweep=5)
 foreach(entry IN LISTS swarmnet_test_costs)

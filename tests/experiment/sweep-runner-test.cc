@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "swarmnet/experiment/results/results-db.h"
+#include "swarmnet/experiment/scenario/scenario-run.h"
 #include "swarmnet/experiment/sweep/sweep-progress.h"
 #include "swarmnet/experiment/sweep/sweep-spec.h"
 #include "temp-path.h"
@@ -331,6 +332,136 @@ TEST(SweepProgressFormat, DurationsLinesAndBar) {
   while (std::fgets(buf, sizeof buf, out) != nullptr) ++lines;
   std::fclose(out);
   EXPECT_EQ(lines, 2);
+}
+
+// The pool: each worker is one long-lived process that runs many specs, not
+// a fork per run. The run function reports its process id.
+RunRecord PidRun(const RunSpec& spec) {
+  RunRecord r = FakeRun(spec);
+  r.algorithm = std::to_string(getpid());
+  return r;
+}
+
+std::set<std::string> Column(ResultsDb& db, const std::string& sql) {
+  results::SqliteStatement q(db.Connection(), sql);
+  std::set<std::string> out;
+  while (q.Step()) out.insert(q.Text(0));
+  return out;
+}
+
+TEST(WorkerPool, EachWorkerRunsManySpecs) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  const SweepSummary sum = SweepRunner(db, {.sweep = "s", .jobs = 2}).Run(Specs(), PidRun);
+  EXPECT_EQ(sum.ran, 18u);
+  const auto pids = Column(db, "SELECT algorithm FROM runs");
+  EXPECT_LE(pids.size(), 2u);                           // 18 runs, 2 processes
+  EXPECT_EQ(pids.count(std::to_string(getpid())), 0u);  // none in this process
+  // More workers than runs: only as many as there are runs.
+  TempPath path2(".db");
+  ResultsDb db2(path2.str(), "test");
+  const auto all = Specs();
+  const std::vector<RunSpec> two(all.begin(), all.begin() + 2);
+  SweepRunner(db2, {.sweep = "s", .jobs = 8}).Run(two, PidRun);
+  EXPECT_EQ(Count(db2, "SELECT count(*) FROM runs WHERE status = 'ok'"), 2);
+}
+
+// A worker that crashes costs its run, recorded as before; a new fork takes
+// its place and the sweep goes on. With -j 1 there is one worker, so the
+// runs after the crash can only have run in its replacement.
+TEST(WorkerPool, CrashedWorkerIsReplacedAndTheSweepGoesOn) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  const auto specs = Specs();
+  const std::string abort_key = specs[4].Key(), kill_key = specs[11].Key();
+  const SweepSummary sum =
+      SweepRunner(db, {.sweep = "s", .jobs = 1}).Run(specs, [&](const RunSpec& spec) {
+        if (spec.Key() == abort_key) std::abort();
+        if (spec.Key() == kill_key) raise(SIGKILL);  // as the OOM killer or kill -9 would
+        return PidRun(spec);
+      });
+  EXPECT_EQ(sum.ran, 18u);
+  EXPECT_EQ(sum.failed, 2u);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE status = 'ok'"), 16);
+  const auto abort_id = db.FindRun("s", abort_key), kill_id = db.FindRun("s", kill_key);
+  ASSERT_TRUE(abort_id && kill_id);
+  EXPECT_EQ(db.ReadRun(*abort_id).error.rfind("worker died: signal " + std::to_string(SIGABRT), 0),
+            0u);
+  EXPECT_EQ(db.ReadRun(*kill_id).error.rfind("worker died: signal " + std::to_string(SIGKILL), 0),
+            0u);
+  // Three workers in turn: the first, its replacement after the abort, and
+  // the next after the kill.
+  EXPECT_EQ(Column(db, "SELECT algorithm FROM runs WHERE status = 'ok'").size(), 3u);
+  // Every ok run has its values: nothing of a crashed run leaked into the next.
+  for (const RunSpec& spec : specs) {
+    if (spec.Key() == abort_key || spec.Key() == kill_key) continue;
+    EXPECT_EQ(db.ReadRun(*db.FindRun("s", spec.Key())).events, FakeRun(spec).events);
+  }
+}
+
+TEST(WorkerPool, ABadRecordIsAFailedRunNotACrash) {
+  TempPath path(".db");
+  ResultsDb db(path.str(), "test");
+  std::vector<size_t> order;
+  std::vector<RunRecord> got;
+  const auto specs = Specs();
+  RecordCodec codec = BinaryRecordCodec();
+  codec.encode = [](const RunRecord& r) {
+    return r.params[0].second == "2" ? std::string("garbage") : EncodeRunRecord(r);
+  };
+  RunInWorkerProcesses(
+      specs, {0, 1, 2, 3, 4, 5, 6, 7, 8}, 2, FakeRun, "v",
+      [&](size_t i, RunRecord r) {
+        order.push_back(i);
+        got.push_back(std::move(r));
+      },
+      codec);
+  ASSERT_EQ(got.size(), 9u);
+  size_t bad = 0;
+  for (size_t k = 0; k < got.size(); ++k) {
+    if (specs[order[k]].params[0].second != "2") {
+      EXPECT_EQ(got[k].status, "ok");
+      continue;
+    }
+    ++bad;
+    EXPECT_EQ(got[k].status, "failed");
+    EXPECT_EQ(got[k].error.rfind("worker sent a bad record: ", 0), 0u) << got[k].error;
+  }
+  EXPECT_EQ(bad, 3u);
+}
+
+// A worker runs one spec after another in one process: a run must not
+// depend on what ran before it there (no cache or static carried over).
+// Real scenarios, each feature that keeps state of its own, run in one
+// order and in the reverse order in this process, give the same records.
+TEST(WorkerPool, ARunDoesNotDependOnTheRunsBeforeItInTheProcess) {
+  const std::vector<RunSpec> specs = {
+      {"fig2", 1, 1, {{"run.duration", "3"}}, ""},
+      {"fig4", 1, 2, {{"run.duration", "3"}, {"connectivity.enabled", "true"}}, ""},
+      {"swarm", 1, 1, {{"swarm.vehicles", "8"}, {"run.duration", "2"}}, ""},
+      {"fig2",
+       1,
+       3,
+       {{"run.duration", "3"}, {"relays.mode", "always"}, {"controller.algorithm", "2"}},
+       ""},
+      {"fig5", 2, 1, {{"run.duration", "3"}}, ""},
+  };
+  auto run = [](const RunSpec& spec) {
+    RunRecord r = scenario::RunSpecScenario(spec);
+    r.wall_time_s = 0;  // measured, not computed
+    r.started_at.clear();
+    return r;
+  };
+  std::vector<RunRecord> forward, backward(specs.size());
+  for (const RunSpec& spec : specs) forward.push_back(run(spec));
+  for (size_t i = specs.size(); i-- > 0;) backward[i] = run(specs[i]);
+  for (size_t i = 0; i < specs.size(); ++i) {
+    EXPECT_EQ(forward[i].status, "ok") << specs[i].Key() << ": " << forward[i].error;
+    EXPECT_GT(forward[i].events, 0u) << specs[i].Key();
+    EXPECT_TRUE(SameRecord(forward[i], backward[i])) << specs[i].Key();
+  }
+  EXPECT_FALSE(forward[1].connectivity.empty());  // the features did run
+  EXPECT_FALSE(forward[3].relay_nodes.empty());
 }
 
 TEST(WorkerDeath, Descriptions) {

@@ -94,18 +94,26 @@ void ResultsDb::Initialise(std::string_view swarmnet_version) {
   tx.Commit();
 }
 
+SqliteStatement& ResultsDb::Statement(std::string_view sql) {
+  auto it = statements_.find(sql);
+  if (it == statements_.end())
+    it = statements_.emplace(std::string(sql), std::make_unique<SqliteStatement>(db_, sql)).first;
+  it->second->Reset();  // a use that threw may have left it stepped or bound
+  return *it->second;
+}
+
 int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::string_view run_key) {
   const std::string& path = db_.Path();
   SqliteTransaction tx(db_);
   if (!run_key.empty()) {
-    SqliteStatement drop(
-        db_, "DELETE FROM runs WHERE sweep = ?1 AND run_key = ?2 AND status = 'failed'");
+    SqliteStatement& drop =
+        Statement("DELETE FROM runs WHERE sweep = ?1 AND run_key = ?2 AND status = 'failed'");
     drop.Bind(1, sweep).Bind(2, run_key).Run();
   }
-  SqliteStatement run(db_,
-                      "INSERT INTO runs (sweep, run_key, scenario, seed, run, algorithm, status, "
-                      "error, sim_time_s, wall_time_s, events, started_at, swarmnet_version) "
-                      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)");
+  SqliteStatement& run = Statement(
+      "INSERT INTO runs (sweep, run_key, scenario, seed, run, algorithm, status, "
+      "error, sim_time_s, wall_time_s, events, started_at, swarmnet_version) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)");
   run.Bind(1, sweep);
   if (run_key.empty())
     run.BindNull(2);
@@ -123,14 +131,15 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
       .Bind(12, std::string_view(r.started_at))
       .Bind(13, std::string_view(r.swarmnet_version));
   if (run.Step()) db_.Fail("unexpected row");
+  run.Reset();
   const int64_t id = sqlite3_last_insert_rowid(db_.Handle());
 
-  SqliteStatement param(db_, "INSERT INTO params (run_id, name, value) VALUES (?1, ?2, ?3)");
+  SqliteStatement& param =
+      Statement("INSERT INTO params (run_id, name, value) VALUES (?1, ?2, ?3)");
   for (const auto& [name, value] : r.params)
     param.Bind(1, id).Bind(2, std::string_view(name)).Bind(3, std::string_view(value)).Run();
 
-  SqliteStatement flow(
-      db_,
+  SqliteStatement& flow = Statement(
       "INSERT INTO flows (run_id, flow_id, src_node, dst_node, tx_packets, "
       "rx_packets, rx_bytes, mean_delay_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
   for (const auto& f : r.flows)
@@ -144,9 +153,9 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Bind(8, f.mean_delay_s)
         .Run();
 
-  SqliteStatement snap(db_,
-                       "INSERT INTO flow_snapshots (run_id, flow_id, snapshot, t_start_s, t_end_s, "
-                       "rx_bytes, throughput_bps) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+  SqliteStatement& snap = Statement(
+      "INSERT INTO flow_snapshots (run_id, flow_id, snapshot, t_start_s, t_end_s, "
+      "rx_bytes, throughput_bps) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
   for (const auto& s : r.flow_snapshots)
     snap.Bind(1, id)
         .Bind(2, int64_t{s.flow_id})
@@ -157,9 +166,9 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Bind(7, s.throughput_bps)
         .Run();
 
-  SqliteStatement traj(db_,
-                       "INSERT INTO trajectories (run_id, node, snapshot, t_s, x, y, alive) "
-                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+  SqliteStatement& traj = Statement(
+      "INSERT INTO trajectories (run_id, node, snapshot, t_s, x, y, alive) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
   for (const auto& p : r.trajectories)
     traj.Bind(1, id)
         .Bind(2, int64_t{p.node})
@@ -170,8 +179,8 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Bind(7, int64_t{p.alive ? 1 : 0})
         .Run();
 
-  SqliteStatement event(
-      db_, "INSERT INTO vehicle_events (run_id, node, t_s, kind) VALUES (?1, ?2, ?3, ?4)");
+  SqliteStatement& event =
+      Statement("INSERT INTO vehicle_events (run_id, node, t_s, kind) VALUES (?1, ?2, ?3, ?4)");
   for (const auto& e : r.vehicle_events)
     event.Bind(1, id)
         .Bind(2, int64_t{e.node})
@@ -179,8 +188,8 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Bind(4, std::string_view(e.kind))
         .Run();
 
-  SqliteStatement stat(
-      db_, "INSERT INTO node_stats (run_id, node, layer, name, value) VALUES (?1, ?2, ?3, ?4, ?5)");
+  SqliteStatement& stat = Statement(
+      "INSERT INTO node_stats (run_id, node, layer, name, value) VALUES (?1, ?2, ?3, ?4, ?5)");
   for (const auto& s : r.node_stats)
     stat.Bind(1, id)
         .Bind(2, int64_t{s.node})
@@ -189,9 +198,9 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Bind(5, s.value)
         .Run();
 
-  SqliteStatement item(db_,
-                       "INSERT INTO world (run_id, kind, id, x, y, radius, geometry) "
-                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+  SqliteStatement& item = Statement(
+      "INSERT INTO world (run_id, kind, id, x, y, radius, geometry) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
   for (const auto& w : r.world)
     item.Bind(1, id)
         .Bind(2, std::string_view(w.kind))
@@ -202,11 +211,11 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Bind(7, std::string_view(w.geometry))
         .Run();
 
-  SqliteStatement fault(db_,
-                        "INSERT INTO faults (run_id, rule, kind, node, tx, rx, start_s, end_s, "
-                        "probability, bits, ber, above_fcs, matched, dropped, corrupted, "
-                        "bits_flipped, downs, ups) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, "
-                        "?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)");
+  SqliteStatement& fault = Statement(
+      "INSERT INTO faults (run_id, rule, kind, node, tx, rx, start_s, end_s, "
+      "probability, bits, ber, above_fcs, matched, dropped, corrupted, "
+      "bits_flipped, downs, ups) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, "
+      "?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)");
   auto node_or_null = [&](int column, int v) {
     if (v < 0)
       fault.BindNull(column);
@@ -239,11 +248,11 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
   // Schema version 3: the link graph per snapshot; a run without
   // connectivity.enabled has no rows here.
   if (!r.connectivity.empty()) {
-    SqliteStatement conn(db_,
-                         "INSERT INTO connectivity (run_id, snapshot, t_s, nodes, links, "
-                         "components, largest_component, lambda2, lambda2_weighted, bridges, "
-                         "articulation_points) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, "
-                         "?11)");
+    SqliteStatement& conn = Statement(
+        "INSERT INTO connectivity (run_id, snapshot, t_s, nodes, links, "
+        "components, largest_component, lambda2, lambda2_weighted, bridges, "
+        "articulation_points) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, "
+        "?11)");
     for (const auto& c : r.connectivity)
       conn.Bind(1, id)
           .Bind(2, int64_t{c.snapshot})
@@ -259,10 +268,10 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
           .Run();
   }
   if (!r.link_snapshots.empty()) {
-    SqliteStatement link(db_,
-                         "INSERT INTO link_snapshots (run_id, snapshot, a, b, success_ab, "
-                         "success_ba, snr_ab_db, snr_ba_db, path_loss_db, obstruction_db, linked, "
-                         "bridge) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
+    SqliteStatement& link = Statement(
+        "INSERT INTO link_snapshots (run_id, snapshot, a, b, success_ab, "
+        "success_ba, snr_ab_db, snr_ba_db, path_loss_db, obstruction_db, linked, "
+        "bridge) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
     for (const auto& l : r.link_snapshots)
       link.Bind(1, id)
           .Bind(2, int64_t{l.snapshot})
@@ -279,15 +288,15 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
           .Run();
   }
   if (!r.articulation_points.empty()) {
-    SqliteStatement point(
-        db_, "INSERT INTO articulation_points (run_id, snapshot, node) VALUES (?1, ?2, ?3)");
+    SqliteStatement& point =
+        Statement("INSERT INTO articulation_points (run_id, snapshot, node) VALUES (?1, ?2, ?3)");
     for (const auto& a : r.articulation_points)
       point.Bind(1, id).Bind(2, int64_t{a.snapshot}).Bind(3, int64_t{a.node}).Run();
   }
   if (!r.route_snapshots.empty()) {
-    SqliteStatement route(db_,
-                          "INSERT INTO route_snapshots (run_id, flow_id, snapshot, hops, path) "
-                          "VALUES (?1, ?2, ?3, ?4, ?5)");
+    SqliteStatement& route = Statement(
+        "INSERT INTO route_snapshots (run_id, flow_id, snapshot, hops, path) "
+        "VALUES (?1, ?2, ?3, ?4, ?5)");
     for (const auto& rt : r.route_snapshots) {
       route.Bind(1, id).Bind(2, int64_t{rt.flow_id}).Bind(3, int64_t{rt.snapshot});
       if (rt.hops < 0)
@@ -297,9 +306,9 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
       route.Bind(5, std::string_view(rt.path)).Run();
     }
   }
-  SqliteStatement know(db_,
-                       "INSERT INTO knowledge_snapshots (run_id, node, snapshot, known, max_age_s, "
-                       "mean_age_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+  SqliteStatement& know = Statement(
+      "INSERT INTO knowledge_snapshots (run_id, node, snapshot, known, max_age_s, "
+      "mean_age_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
   for (const auto& k : r.knowledge_snapshots)
     know.Bind(1, id)
         .Bind(2, int64_t{k.node})
@@ -309,9 +318,9 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Bind(6, k.mean_age_s)
         .Run();
 
-  SqliteStatement threat(db_,
-                         "INSERT INTO threat_snapshots (run_id, threat, snapshot, t_s, x, y) "
-                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+  SqliteStatement& threat = Statement(
+      "INSERT INTO threat_snapshots (run_id, threat, snapshot, t_s, x, y) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
   for (const auto& t : r.threat_snapshots)
     threat.Bind(1, id)
         .Bind(2, int64_t{t.threat})
@@ -321,8 +330,7 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Bind(6, t.y)
         .Run();
 
-  SqliteStatement relay_event(
-      db_,
+  SqliteStatement& relay_event = Statement(
       "INSERT INTO relay_events (run_id, t_s, kind, node, x, y) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
   for (const auto& e : r.relay_events)
     relay_event.Bind(1, id)
@@ -332,8 +340,7 @@ int64_t ResultsDb::WriteRun(const RunRecord& r, std::string_view sweep, std::str
         .Bind(5, e.x)
         .Bind(6, e.y)
         .Run();
-  SqliteStatement relay_node(
-      db_,
+  SqliteStatement& relay_node = Statement(
       "INSERT INTO relay_nodes (run_id, node, altitude_m, flight_distance_m, "
       "airtime_s, frames) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
   for (const auto& a : r.relay_nodes)

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -32,6 +35,9 @@ class ResultsDb {
   // meta(schema_version, swarmnet_version = `swarmnet_version`). Throws
   // ResultsDbOpenError (naming the file) if the file cannot be used.
   ResultsDb(std::string path, std::string_view swarmnet_version);
+  // Not copied or moved: the kept statements refer to this connection.
+  ResultsDb(const ResultsDb&) = delete;
+  ResultsDb& operator=(const ResultsDb&) = delete;
 
   const std::string& Path() const { return db_.Path(); }
   int SchemaVersion();
@@ -61,8 +67,14 @@ class ResultsDb {
  private:
   void Initialise(std::string_view swarmnet_version);
   std::set<std::string> KeysWithStatus(std::string_view sweep, std::string_view status);
+  // The statement for `sql`, prepared on first use and kept for the
+  // connection's life (WriteRun's inserts: preparing them per run was a
+  // tenth of a sweep coordinator's CPU), reset and unbound.
+  SqliteStatement& Statement(std::string_view sql);
 
   SqliteConnection db_;
+  // After db_: finalized before the connection closes.
+  std::map<std::string, std::unique_ptr<SqliteStatement>, std::less<>> statements_;
 };
 
 }  // namespace swarmnet::results
