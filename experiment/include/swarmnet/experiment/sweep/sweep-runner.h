@@ -1,8 +1,9 @@
 // Runs a sweep into a results database: skips what the database already
-// holds (resume), executes the rest (forked worker processes by default) and
-// writes each record as it arrives, one transaction per run, so killing the
-// sweep at any moment leaves only whole runs and re-running it finishes the
-// rest without duplicates. Resume semantics are in docs/RESULTS.md.
+// holds (resume), executes the rest (a pool of forked worker processes by
+// default, detail/worker-processes.h) and writes each record as it arrives,
+// one transaction per run, so killing the sweep at any moment leaves only
+// whole runs and re-running it finishes the rest without duplicates. Resume
+// semantics are in docs/RESULTS.md.
 #pragma once
 
 #include <cstddef>
@@ -35,10 +36,11 @@ struct SweepSummary {
   size_t failed = 0;   // of those, failed
   // Where the time went (`swarmnet sweep --stats`, docs/PERFORMANCE.md):
   // wall time of the sweep, CPU time of this process (the coordinator:
-  // forking, reading the workers' records, decoding them, writing the
-  // database) and of its reaped worker processes (0 under MPI, where the
-  // workers are other ranks), and the part of this process's CPU time spent
-  // in ResultsDb::WriteRun.
+  // handing runs to the workers, reading their records, decoding them,
+  // writing the database) and of its reaped worker processes (the pool is
+  // reaped before Run returns; 0 under MPI, where the workers are other
+  // ranks), and the part of this process's CPU time spent in
+  // ResultsDb::WriteRun.
   double wall_s = 0, self_cpu_s = 0, workers_cpu_s = 0, write_cpu_s = 0;
 };
 
@@ -55,7 +57,7 @@ class SweepRunner {
   // the given order.
   std::vector<size_t> Pending(const std::vector<results::RunSpec>& specs);
 
-  // Forked workers (options.jobs of them).
+  // A pool of options.jobs forked workers, forked once each.
   SweepSummary Run(const std::vector<results::RunSpec>& specs, const RunFn& run_fn);
   // In this process, one after another: no crash isolation (a segfault ends
   // the sweep), for debuggers and single-rank MPI.
