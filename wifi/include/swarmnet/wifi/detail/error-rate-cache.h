@@ -18,7 +18,11 @@ class ErrorRateCache {
  public:
   double ChunkSuccessRate(const WifiMode& mode, double sinr, uint64_t nbits) {
     const uint64_t s = std::bit_cast<uint64_t>(sinr);
-    const uint64_t m = reinterpret_cast<uintptr_t>(&mode);
+    // Hashed by what the mode is, not where it lives: an address-keyed slot
+    // choice moved with every build's layout, and whole-stack instruction
+    // counts with it (the values returned are exact either way).
+    const uint64_t m = mode.data_rate_bps ^ (static_cast<uint64_t>(mode.standard) << 56) ^
+                       (static_cast<uint64_t>(mode.modulation_class) << 48);
     uint64_t h = s * 0x9e3779b97f4a7c15ull ^
                  (nbits + 0x632be59bd9b4e019ull) * 0xbf58476d1ce4e5b9ull ^
                  m * 0x94d049bb133111ebull;
