@@ -17,13 +17,15 @@ function(swarmnet_module_tests module)
     GTest::gtest GTest::gtest_main)
   target_include_directories(swarmnet-${module}-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   swarmnet_warnings(swarmnet-${module}-tests)
-  # Not a unity build even where CMAKE_UNITY_BUILD is on (scripts/test): test
-  # files each define their own helpers (Net, Bytes, B(), ...) in anonymous
-  # namespaces under the same names. (GoogleTest's header precompiled per
-  # program saved about 1 s of CPU per test file, but GCC 12 at -O2 then
-  # reported false -Warray-bounds errors on std::string operator+ in
-  # experiment tests, so it is not used.)
-  set_target_properties(swarmnet-${module}-tests PROPERTIES UNITY_BUILD OFF)
+  # A unity build where CMAKE_UNITY_BUILD is on (scripts/test), like the
+  # libraries: a program's files share translation units, so two test files
+  # of one module may not both define a file-local name (anonymous namespace,
+  # `static`), nor may a helper take the name of a type in the headers
+  # (`Packet`, `Node`): helpers are named after their file (`DeviceNet`,
+  # `PcapNode`; docs/TESTING.md, "Unity builds of the tests"). (GoogleTest's
+  # header precompiled per program saved about 1 s of CPU per test file, but
+  # GCC 12 at -O2 then reported false -Warray-bounds errors on std::string
+  # operator+ in experiment tests, so it is not used.)
   gtest_discover_tests(swarmnet-${module}-tests TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${module})
 endfunction()

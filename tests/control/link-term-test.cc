@@ -16,7 +16,7 @@ namespace {
 // Log-distance SNR with a smooth extra loss around each known circular
 // obstacle's centre (a stand-in for obstruction: smooth, so finite
 // differences are exact to O(h^2)).
-class SmoothPredictor : public LinkQualityPredictor {
+class SmoothLinkPredictor : public LinkQualityPredictor {
  public:
   double SnrDb(Vec2 a, Vec2 b, std::span<const Obstacle* const> known) const override {
     double snr = 60 - 30 * std::log10(std::max(Distance(a, b), 1e-3));
@@ -26,7 +26,7 @@ class SmoothPredictor : public LinkQualityPredictor {
 };
 
 // The same with its closed-form gradient.
-class AnalyticPredictor : public SmoothPredictor {
+class AnalyticPredictor : public SmoothLinkPredictor {
  public:
   Vec2 SnrGradientDb(Vec2 a, Vec2 b, std::span<const Obstacle* const> known) const override {
     const Vec2 d = a - b;
@@ -50,7 +50,7 @@ Vec2 CentralDifference(const LinkTerm& t, Vec2 p, std::span<const Vec2> q,
 TEST(LinkQualityPredictor, DefaultGradientIsTheCentralDifference) {
   const Obstacle o = Obstacle::Circle({5, 5}, 1);
   const Obstacle* known[] = {&o};
-  const SmoothPredictor fd;
+  const SmoothLinkPredictor fd;
   const AnalyticPredictor exact;
   for (Vec2 a : {Vec2{3, 4}, Vec2{-7, 2}, Vec2{6, 6}}) {
     const Vec2 g = fd.SnrGradientDb(a, {20, 0}, known);

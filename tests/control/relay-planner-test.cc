@@ -13,7 +13,7 @@ namespace swarmnet {
 namespace {
 
 // Every AV reachable from the center through hops <= r2.
-bool Connected(const std::vector<Vec2>& relays, Vec2 center, double r2) {
+bool ConnectedToCenter(const std::vector<Vec2>& relays, Vec2 center, double r2) {
   std::vector<Vec2> reached{center};
   std::vector<bool> in(relays.size(), false);
   for (bool grew = true; grew;) {
@@ -47,7 +47,7 @@ TEST(ChainCoverPlanner, AFarClusterGetsAChainFromTheCenter) {
   const RelayPlan p = ChainCoverPlanner{}.Plan({{35, 0}}, {0, 0}, c);
   // 35 m in hops of <= 10 m: 3 chain AVs then the cover AV.
   ASSERT_EQ(p.relays.size(), 4u);
-  EXPECT_TRUE(Connected(p.relays, {0, 0}, c.r2));
+  EXPECT_TRUE(ConnectedToCenter(p.relays, {0, 0}, c.r2));
   EXPECT_EQ(p.uncovered, 0u);
   EXPECT_DOUBLE_EQ(p.relays.back().x, 35);
 }
@@ -57,7 +57,7 @@ TEST(ChainCoverPlanner, TwoClustersAreCoveredAndConnected) {
   const std::vector<Vec2> ground{{5, 5}, {6, 5}, {30, 30}, {31, 29}};
   const RelayPlan p = ChainCoverPlanner{}.Plan(ground, {0, 0}, c);
   EXPECT_EQ(p.uncovered, 0u);
-  EXPECT_TRUE(Connected(p.relays, {0, 0}, c.r2));
+  EXPECT_TRUE(ConnectedToCenter(p.relays, {0, 0}, c.r2));
   for (Vec2 g : ground) {
     EXPECT_TRUE(std::any_of(p.relays.begin(), p.relays.end(),
                             [&](Vec2 r) { return Distance(g, r) <= c.r1; }));
@@ -68,7 +68,7 @@ TEST(ChainCoverPlanner, TruncatedPlanStaysConnectedAndCountsUncovered) {
   const RelayPlanConfig c{.r1 = 4, .r2 = 15, .max_relays = 2};
   const RelayPlan p = ChainCoverPlanner{}.Plan({{5, 5}, {30, 30}}, {0, 0}, c);
   ASSERT_EQ(p.relays.size(), 2u);
-  EXPECT_TRUE(Connected(p.relays, {0, 0}, c.r2));
+  EXPECT_TRUE(ConnectedToCenter(p.relays, {0, 0}, c.r2));
   EXPECT_EQ(p.uncovered, 1u);  // (30, 30) needs the chain's later AVs
 }
 
@@ -99,7 +99,7 @@ TEST(AnnealingPlanner, ChainOfClustersReachesTheCenter) {
   EXPECT_EQ(p.uncovered, 0u);
   EXPECT_LE(p.relays.size(), 6u);
   EXPECT_TRUE(AllCovered(ground, p.relays, cfg.r1));
-  EXPECT_TRUE(Connected(p.relays, center, cfg.r2));
+  EXPECT_TRUE(ConnectedToCenter(p.relays, center, cfg.r2));
   // One AV per cluster, the first within r2 = 35 of the center: 3.
   EXPECT_EQ(p.relays.size(), 3u);
   // ChainCoverPlanner answers the same constraints with at least as many.
@@ -116,7 +116,7 @@ TEST(AnnealingPlanner, FarCenterGetsAChain) {
   const RelayPlan p = AnnealingPlanner{}.Plan(ground, center, cfg);
   EXPECT_TRUE(p.Complete());
   EXPECT_TRUE(AllCovered(ground, p.relays, cfg.r1));
-  EXPECT_TRUE(Connected(p.relays, center, cfg.r2));
+  EXPECT_TRUE(ConnectedToCenter(p.relays, center, cfg.r2));
   EXPECT_LE(p.relays.size(), 8u);
 }
 

@@ -10,7 +10,7 @@
 namespace swarmnet {
 namespace {
 
-std::span<const uint8_t> Bytes(std::string_view s) {
+std::span<const uint8_t> AsBytes(std::string_view s) {
   return {reinterpret_cast<const uint8_t*>(s.data()), s.size()};
 }
 
@@ -40,14 +40,14 @@ uint32_t ReferenceCrc32(std::span<const uint8_t> data) {
 
 TEST(Crc32Test, CatalogueCheckValue) {
   // CRC-32/ISO-HDLC check value (Cook's CRC catalogue; also zlib's crc32()).
-  EXPECT_EQ(Crc32(Bytes("123456789")), 0xCBF43926u);
+  EXPECT_EQ(Crc32(AsBytes("123456789")), 0xCBF43926u);
 }
 
 TEST(Crc32Test, PublishedVectors) {
   EXPECT_EQ(Crc32({}), 0x00000000u);
   // Values of zlib.crc32() (Python 3), a separate implementation.
-  EXPECT_EQ(Crc32(Bytes("a")), 0xE8B7BE43u);
-  EXPECT_EQ(Crc32(Bytes("The quick brown fox jumps over the lazy dog")), 0x414FA339u);
+  EXPECT_EQ(Crc32(AsBytes("a")), 0xE8B7BE43u);
+  EXPECT_EQ(Crc32(AsBytes("The quick brown fox jumps over the lazy dog")), 0x414FA339u);
 }
 
 TEST(Crc32Test, MatchesBitwiseReferenceOnRandomInputs) {

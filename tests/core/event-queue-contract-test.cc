@@ -135,7 +135,7 @@ TYPED_TEST(EventQueueContract, OldHandlesNeverNameTheEventThatReusesTheirSlot) {
 }
 
 template <class Queue>
-struct Hold {
+struct ContractHold {
   Queue* q;
   Time* now;
   RandomStream* rng;
@@ -151,7 +151,7 @@ TYPED_TEST(EventQueueContract, TheHoldModelDoesNotAllocateOnceWarm) {
   auto set_now = [&now](Time t) { now = t; };
   for (int i = 0; i < 1000; ++i) {
     q.Insert(NanoSeconds(static_cast<int64_t>(rng.Exponential(1e6))),
-             Hold<TypeParam>{&q, &now, &rng});
+             ContractHold<TypeParam>{&q, &now, &rng});
   }
   for (int i = 0; i < 100000; ++i) q.PopAndRun(set_now);  // warm-up, adaptations
   test::AllocationScope allocs;

@@ -22,7 +22,7 @@ double Stat(const SwarmResult& r, uint32_t node, const std::string& layer,
   return -1;
 }
 
-size_t Count(const SwarmResult& r, const std::string& kind) {
+size_t CountEvents(const SwarmResult& r, const std::string& kind) {
   return static_cast<size_t>(std::count_if(r.relay_events.begin(), r.relay_events.end(),
                                            [&](const RelayEvent& e) { return e.kind == kind; }));
 }
@@ -47,10 +47,10 @@ TEST(RelayScenario, AlwaysDispatchesAtTheStartAndRoutesThroughAnAv) {
   const SwarmScenario sc = Fig3(RelayMode::kAlways);
   const SwarmResult r = RunSwarmScenario(sc);
   ASSERT_EQ(r.relay_nodes.size(), sc.relays.count);
-  EXPECT_GE(Count(r, "dispatch"), 1u);
+  EXPECT_GE(CountEvents(r, "dispatch"), 1u);
   EXPECT_EQ(r.relay_events.front().kind, "dispatch");
   EXPECT_EQ(r.relay_events.front().t_s, 0);
-  EXPECT_EQ(Count(r, "request"), 0u);  // always-on: nobody asks
+  EXPECT_EQ(CountEvents(r, "request"), 0u);  // always-on: nobody asks
   double forwarded = 0, flown = 0;
   for (const auto& a : r.relay_nodes) {
     EXPECT_EQ(a.node, 5 + (&a - r.relay_nodes.data()));
@@ -74,8 +74,8 @@ TEST(RelayScenario, EventSendsRequestsThenDispatchesAndRecalls) {
   EXPECT_GT(sent, 0);
   EXPECT_GT(Stat(r, n, "relay", "relay_requests_received"), 0);
   EXPECT_GT(Stat(r, n, "relay", "relay_acks_received"), 0);
-  EXPECT_EQ(Count(r, "ack"), Stat(r, n, "relay", "relay_acks_received"));
-  EXPECT_EQ(static_cast<double>(Count(r, "request")),
+  EXPECT_EQ(CountEvents(r, "ack"), Stat(r, n, "relay", "relay_acks_received"));
+  EXPECT_EQ(static_cast<double>(CountEvents(r, "request")),
             sent + Stat(r, n, "relay", "relay_request_retransmissions"));
   // No AV flies before the first request.
   const auto first_request = std::find_if(r.relay_events.begin(), r.relay_events.end(),
@@ -86,8 +86,9 @@ TEST(RelayScenario, EventSendsRequestsThenDispatchesAndRecalls) {
   ASSERT_NE(first_dispatch, r.relay_events.end());
   EXPECT_LT(first_request, first_dispatch);
   EXPECT_GT(first_dispatch->t_s, first_request->t_s);
-  EXPECT_GE(Count(r, "recall"), 1u);
-  EXPECT_EQ(Stat(r, n, "relay", "relay_dispatches"), static_cast<double>(Count(r, "dispatch")));
+  EXPECT_GE(CountEvents(r, "recall"), 1u);
+  EXPECT_EQ(Stat(r, n, "relay", "relay_dispatches"),
+            static_cast<double>(CountEvents(r, "dispatch")));
 }
 
 // The request travels over the failing network: with every link of the
@@ -113,13 +114,13 @@ TEST(RelayScenario, UnansweredRequestsAreRetriedThenCountedLost) {
   // end (or dropped with its destroyed vehicle).
   EXPECT_LE(lost, sent);
   EXPECT_LE(sent - lost, n);
-  EXPECT_EQ(static_cast<double>(Count(r, "lost")), lost);
+  EXPECT_EQ(static_cast<double>(CountEvents(r, "lost")), lost);
   EXPECT_GE(retx, lost);  // each lost one was retransmitted once
   EXPECT_LE(retx, sent);
   EXPECT_EQ(Stat(r, n, "relay", "relay_requests_cleared"), 0);
   EXPECT_EQ(Stat(r, n, "relay", "relay_requests_received"), 0);
   EXPECT_EQ(Stat(r, n, "relay", "relay_acks_received"), 0);
-  EXPECT_EQ(Count(r, "dispatch"), 0u);
+  EXPECT_EQ(CountEvents(r, "dispatch"), 0u);
   for (const auto& a : r.relay_nodes) EXPECT_EQ(a.flight_distance_m, 0);
 }
 
@@ -176,7 +177,7 @@ void ExpectRequestsAndDispatch(const SwarmResult& r) {
   EXPECT_GT(Stat(r, n, "relay", "relay_requests_sent"), 0);
   EXPECT_GT(Stat(r, n, "relay", "relay_requests_received"), 0);
   EXPECT_GE(Stat(r, n, "relay", "relay_dispatches"), 1);
-  EXPECT_GE(Count(r, "dispatch"), 1u);
+  EXPECT_GE(CountEvents(r, "dispatch"), 1u);
 }
 
 TEST(RelayScenario, LossCriterionAloneRequestsAndDispatches) {
@@ -210,7 +211,7 @@ TEST(RelayScenario, CriteriaThresholdsDecide) {
   sc.relays.link_snr_db = 500;
   const SwarmResult silent = RunSwarmScenario(sc);
   EXPECT_EQ(Stat(silent, 4, "relay", "relay_requests_sent"), 0);
-  EXPECT_EQ(Count(silent, "dispatch"), 0u);
+  EXPECT_EQ(CountEvents(silent, "dispatch"), 0u);
 }
 
 // In event mode the center plans from what reached it: the position the

@@ -19,7 +19,7 @@ namespace {
 
 using testing::TempPath;
 
-constexpr const char* kVersion = "0.1.0-test";
+constexpr const char* kMergeVersion = "0.1.0-test";
 
 // A record with rows in every table a RunRecord fills; `salt` changes the
 // results (flows), `wall` only how long it took.
@@ -57,7 +57,7 @@ RunRecord Failed(const std::string& scenario, uint64_t run) {
   return r;
 }
 
-int64_t Count(SqliteConnection& db, const std::string& sql) {
+int64_t CountMerged(SqliteConnection& db, const std::string& sql) {
   SqliteStatement q(db, sql);
   EXPECT_TRUE(q.Step()) << sql;
   return q.Int64(0);
@@ -79,7 +79,7 @@ std::vector<std::string> ChildTables() {
 
 // (sweep, key) -> "status rows-per-child-table ..." of every run.
 std::map<std::string, std::string> Shape(const std::string& path) {
-  ResultsDb db(path, kVersion);
+  ResultsDb db(path, kMergeVersion);
   std::map<std::string, std::string> shape;
   SqliteStatement runs(db.Connection(),
                        "SELECT run_id, sweep, coalesce(run_key, '<ad-hoc ' || scenario || '>'), "
@@ -88,8 +88,8 @@ std::map<std::string, std::string> Shape(const std::string& path) {
     std::string line = runs.Text(3);
     for (const std::string& t : ChildTables())
       line += " " + t + "=" +
-              std::to_string(
-                  Count(db.Connection(), "SELECT count(*) FROM \"" + t +
+              std::to_string(CountMerged(db.Connection(),
+                                         "SELECT count(*) FROM \"" + t +
                                              "\" WHERE run_id = " + std::to_string(runs.Int64(0))));
     shape[runs.Text(1) + "|" + runs.Text(2)] += line;
   }
@@ -106,13 +106,13 @@ std::string FileBytes(const std::string& path) {
 TEST(ResultsMerge, CopiesEveryRunWithItsRowsOnceAndAgainAddsNothing) {
   TempPath a(".a.db"), b(".b.db"), out(".out.db");
   {
-    ResultsDb db(a.str(), kVersion);
+    ResultsDb db(a.str(), kMergeVersion);
     db.WriteRun(Record("fig2", 1), "s", "k1");
     db.WriteRun(Record("fig2", 2), "s", "k2");
     db.WriteRun(Record("adhoc", 7), "", "");
   }
   {
-    ResultsDb db(b.str(), kVersion);
+    ResultsDb db(b.str(), kMergeVersion);
     // k2 again, from another execution: other wall time and start, same results.
     db.WriteRun(Record("fig2", 2, 0, 9.25), "s", "k2");
     db.WriteRun(Record("fig2", 3), "s", "k3");
@@ -120,7 +120,7 @@ TEST(ResultsMerge, CopiesEveryRunWithItsRowsOnceAndAgainAddsNothing) {
     db.WriteRun(Record("adhoc", 7), "", "");              // the same ad-hoc run
     db.WriteRun(Record("adhoc", 7, 5), "", "");           // a different one
   }
-  const MergeSummary s = MergeDatabases(out.str(), {a.str(), b.str()}, kVersion);
+  const MergeSummary s = MergeDatabases(out.str(), {a.str(), b.str()}, kMergeVersion);
   EXPECT_TRUE(s.created);
   EXPECT_EQ(s.inputs, 2u);
   EXPECT_EQ(s.runs_read, 8u);
@@ -129,29 +129,30 @@ TEST(ResultsMerge, CopiesEveryRunWithItsRowsOnceAndAgainAddsNothing) {
   EXPECT_EQ(s.replaced + s.not_taken, 0u);
   EXPECT_FALSE(std::filesystem::exists(out.str() + ".partial"));
 
-  ResultsDb db(out.str(), kVersion);
-  EXPECT_EQ(Count(db.Connection(), "SELECT count(*) FROM runs"), 6);
+  ResultsDb db(out.str(), kMergeVersion);
+  EXPECT_EQ(CountMerged(db.Connection(), "SELECT count(*) FROM runs"), 6);
   // Every run reads back as it was written, every table included; k2 is
   // the first input's (wall time 1.5).
   EXPECT_TRUE(SameRecord(db.ReadRun(*db.FindRun("s", "k1")), Record("fig2", 1)));
   EXPECT_TRUE(SameRecord(db.ReadRun(*db.FindRun("s", "k2")), Record("fig2", 2)));
   EXPECT_TRUE(SameRecord(db.ReadRun(*db.FindRun("s", "k3")), Record("fig2", 3)));
   EXPECT_TRUE(SameRecord(db.ReadRun(*db.FindRun("other-sweep", "k1")), Record("fig2", 1)));
-  EXPECT_EQ(Count(db.Connection(), "SELECT count(*) FROM runs WHERE run_key IS NULL"), 2);
-  EXPECT_EQ(Count(db.Connection(), "SELECT count(*) FROM pragma_foreign_key_check"), 0);
+  EXPECT_EQ(CountMerged(db.Connection(), "SELECT count(*) FROM runs WHERE run_key IS NULL"), 2);
+  EXPECT_EQ(CountMerged(db.Connection(), "SELECT count(*) FROM pragma_foreign_key_check"), 0);
   // Every child table of the schema got rows (the records fill each one the
   // schema had when this test was written).
   for (const std::string& t : ChildTables()) {
-    const int64_t rows = Count(db.Connection(), "SELECT count(*) FROM \"" + t + "\"");
-    const int64_t want = Count(db.Connection(), "SELECT count(*) FROM runs") *
-                         Count(db.Connection(), "SELECT count(*) FROM \"" + t +
-                                                    "\" WHERE run_id = (SELECT min(run_id) FROM "
-                                                    "runs)");
+    const int64_t rows = CountMerged(db.Connection(), "SELECT count(*) FROM \"" + t + "\"");
+    const int64_t want =
+        CountMerged(db.Connection(), "SELECT count(*) FROM runs") *
+        CountMerged(db.Connection(), "SELECT count(*) FROM \"" + t +
+                                         "\" WHERE run_id = (SELECT min(run_id) FROM "
+                                         "runs)");
     EXPECT_EQ(rows, want) << t;
   }
 
   const auto before = Shape(out.str());
-  const MergeSummary again = MergeDatabases(out.str(), {a.str(), b.str()}, kVersion);
+  const MergeSummary again = MergeDatabases(out.str(), {a.str(), b.str()}, kMergeVersion);
   EXPECT_FALSE(again.created);
   EXPECT_EQ(again.added, 0u);
   EXPECT_EQ(again.identical, 8u);
@@ -161,27 +162,27 @@ TEST(ResultsMerge, CopiesEveryRunWithItsRowsOnceAndAgainAddsNothing) {
 TEST(ResultsMerge, OkReplacesFailedAndFailedNeverReplaces) {
   TempPath a(".a.db"), b(".b.db"), out(".out.db");
   {
-    ResultsDb db(out.str(), kVersion);
+    ResultsDb db(out.str(), kMergeVersion);
     db.WriteRun(Failed("fig2", 1), "s", "k1");
     db.WriteRun(Record("fig2", 2), "s", "k2");
   }
   {
-    ResultsDb db(a.str(), kVersion);
+    ResultsDb db(a.str(), kMergeVersion);
     db.WriteRun(Record("fig2", 1), "s", "k1");
     db.WriteRun(Failed("fig2", 2), "s", "k2");
     db.WriteRun(Failed("fig2", 3), "s", "k3");
   }
-  const MergeSummary s = MergeDatabases(out.str(), {a.str()}, kVersion);
+  const MergeSummary s = MergeDatabases(out.str(), {a.str()}, kMergeVersion);
   EXPECT_EQ(s.replaced, 1u);
   EXPECT_EQ(s.not_taken, 1u);
   EXPECT_EQ(s.added, 1u);  // a failed run under a new key is copied (resume skips it)
-  ResultsDb db(out.str(), kVersion);
+  ResultsDb db(out.str(), kMergeVersion);
   EXPECT_EQ(db.CompletedKeys("s"), (std::set<std::string>{"k1", "k2"}));
   EXPECT_EQ(db.FailedKeys("s"), (std::set<std::string>{"k3"}));
   EXPECT_TRUE(SameRecord(db.ReadRun(*db.FindRun("s", "k1")), Record("fig2", 1)));
   // The replaced failed run's rows went with it (ON DELETE CASCADE).
-  EXPECT_EQ(Count(db.Connection(), "SELECT count(*) FROM pragma_foreign_key_check"), 0);
-  EXPECT_EQ(Count(db.Connection(), "SELECT count(*) FROM runs"), 3);
+  EXPECT_EQ(CountMerged(db.Connection(), "SELECT count(*) FROM pragma_foreign_key_check"), 0);
+  EXPECT_EQ(CountMerged(db.Connection(), "SELECT count(*) FROM runs"), 3);
 }
 
 // The second input conflicts after the first was merged: the whole merge is
@@ -189,20 +190,20 @@ TEST(ResultsMerge, OkReplacesFailedAndFailedNeverReplaces) {
 TEST(ResultsMerge, DifferentCompletedRunsAreAnErrorAndOutStaysAsItWas) {
   TempPath a(".a.db"), b(".b.db"), out(".out.db");
   {
-    ResultsDb db(out.str(), kVersion);
+    ResultsDb db(out.str(), kMergeVersion);
     db.WriteRun(Record("fig2", 1), "s", "k1");
   }
   {
-    ResultsDb db(a.str(), kVersion);
+    ResultsDb db(a.str(), kMergeVersion);
     db.WriteRun(Record("fig2", 5), "s", "k5");
   }
   {
-    ResultsDb db(b.str(), kVersion);
+    ResultsDb db(b.str(), kMergeVersion);
     db.WriteRun(Record("fig2", 1, 3), "s", "k1");  // same key, other flow results
   }
   const std::string bytes = FileBytes(out.str());
   try {
-    MergeDatabases(out.str(), {a.str(), b.str()}, kVersion);
+    MergeDatabases(out.str(), {a.str(), b.str()}, kMergeVersion);
     FAIL() << "no MergeError";
   } catch (const MergeError& e) {
     const std::string what = e.what();
@@ -211,12 +212,13 @@ TEST(ResultsMerge, DifferentCompletedRunsAreAnErrorAndOutStaysAsItWas) {
     EXPECT_NE(what.find("table 'flows'"), std::string::npos) << what;
   }
   EXPECT_EQ(FileBytes(out.str()), bytes);
-  ResultsDb db(out.str(), kVersion);
+  ResultsDb db(out.str(), kMergeVersion);
   EXPECT_FALSE(db.FindRun("s", "k5").has_value());
 
   // A new OUT is not left behind either.
   TempPath fresh(".fresh.db");
-  EXPECT_THROW(MergeDatabases(fresh.str(), {a.str(), b.str(), out.str()}, kVersion), MergeError);
+  EXPECT_THROW(MergeDatabases(fresh.str(), {a.str(), b.str(), out.str()}, kMergeVersion),
+               MergeError);
   EXPECT_FALSE(std::filesystem::exists(fresh.str()));
   EXPECT_FALSE(std::filesystem::exists(fresh.str() + ".partial"));
 }
@@ -224,7 +226,7 @@ TEST(ResultsMerge, DifferentCompletedRunsAreAnErrorAndOutStaysAsItWas) {
 TEST(ResultsMerge, OlderSchemaIsMigratedWithoutWritingTheInput) {
   TempPath old(".v1.db"), out(".out.db");
   {
-    ResultsDb db(old.str(), kVersion);
+    ResultsDb db(old.str(), kMergeVersion);
     RunRecord r = Record("fig2", 1);
     r.faults.clear();
     db.WriteRun(r, "s", "k1");
@@ -244,7 +246,7 @@ TEST(ResultsMerge, OlderSchemaIsMigratedWithoutWritingTheInput) {
         "PRAGMA user_version = 1; PRAGMA journal_mode = DELETE");
   }
   const std::string bytes = FileBytes(old.str());
-  const MergeSummary s = MergeDatabases(out.str(), {old.str()}, kVersion);
+  const MergeSummary s = MergeDatabases(out.str(), {old.str()}, kMergeVersion);
   EXPECT_EQ(s.added, 1u);
   EXPECT_EQ(FileBytes(old.str()), bytes);
   {
@@ -253,7 +255,7 @@ TEST(ResultsMerge, OlderSchemaIsMigratedWithoutWritingTheInput) {
     ASSERT_TRUE(v.Step());
     EXPECT_EQ(v.Int64(0), 1);
   }
-  ResultsDb db(out.str(), kVersion);
+  ResultsDb db(out.str(), kMergeVersion);
   EXPECT_EQ(db.SchemaVersion(), kSchemaVersion);
   RunRecord want = Record("fig2", 1);
   want.faults.clear();
@@ -262,7 +264,7 @@ TEST(ResultsMerge, OlderSchemaIsMigratedWithoutWritingTheInput) {
 
 std::string MergeMessage(const std::string& out, const std::vector<std::string>& inputs) {
   try {
-    MergeDatabases(out, inputs, kVersion);
+    MergeDatabases(out, inputs, kMergeVersion);
   } catch (const MergeError& e) {
     return e.what();
   }
@@ -273,17 +275,17 @@ TEST(ResultsMerge, RefusesWhatIsNotAResultsDatabaseOfAKnownSchema) {
   TempPath good(".good.db"), newer(".newer.db"), altered(".altered.db"), text(".txt"),
       out(".out.db");
   {
-    ResultsDb db(good.str(), kVersion);
+    ResultsDb db(good.str(), kMergeVersion);
     db.WriteRun(Record("fig2", 1), "s", "k1");
   }
   {
-    ResultsDb db(newer.str(), kVersion);
+    ResultsDb db(newer.str(), kMergeVersion);
     db.Connection().Exec(
         "UPDATE meta SET value = '99' WHERE key = 'schema_version'; "
         "PRAGMA user_version = 99");
   }
   {
-    ResultsDb db(altered.str(), kVersion);
+    ResultsDb db(altered.str(), kMergeVersion);
     db.Connection().Exec("ALTER TABLE flows ADD COLUMN colour TEXT");
   }
   std::ofstream(text.str()) << "not a database\n";

@@ -51,7 +51,7 @@ RunRecord FakeRun(const RunSpec& spec) {
   return r;
 }
 
-int64_t Count(ResultsDb& db, const std::string& sql) {
+int64_t CountRows(ResultsDb& db, const std::string& sql) {
   results::SqliteStatement q(db.Connection(), sql);
   EXPECT_TRUE(q.Step());
   return q.Int64(0);
@@ -73,8 +73,8 @@ TEST(SweepRunner, RecordsEverySpecOnceWithItsValues) {
   EXPECT_GT(sum.workers_cpu_s, 0.0);
   EXPECT_GT(sum.write_cpu_s, 0.0);
   EXPECT_LE(sum.write_cpu_s, sum.self_cpu_s + 1e-3);
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs"), 18);
-  EXPECT_EQ(Count(db, "SELECT count(DISTINCT run_key) FROM runs"), 18);
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM runs"), 18);
+  EXPECT_EQ(CountRows(db, "SELECT count(DISTINCT run_key) FROM runs"), 18);
   for (const RunSpec& spec : specs) {
     const auto id = db.FindRun("s", spec.Key());
     ASSERT_TRUE(id.has_value()) << spec.Key();
@@ -130,20 +130,22 @@ TEST(SweepRunner, CrashingWorkerIsRecordedFailedWithTheSignal) {
   });
   EXPECT_EQ(sum.ran, 18u);
   EXPECT_EQ(sum.failed, 4u);
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs"), 18);
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM runs"), 18);
   const std::string abort_msg = "worker died: signal " + std::to_string(SIGABRT);
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE status = 'failed' AND error LIKE '" +
-                          abort_msg + "%'"),
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM runs WHERE status = 'failed' AND error LIKE '" +
+                              abort_msg + "%'"),
             3);
-  EXPECT_EQ(Count(db,
-                  "SELECT count(*) FROM runs WHERE status = 'failed' AND error = 'worker exited "
-                  "with status 3 without a record'"),
-            1);
+  EXPECT_EQ(
+      CountRows(db,
+                "SELECT count(*) FROM runs WHERE status = 'failed' AND error = 'worker exited "
+                "with status 3 without a record'"),
+      1);
   // A failed run keeps its identity, so the scenario and params are queryable.
-  EXPECT_EQ(Count(db,
-                  "SELECT count(*) FROM runs JOIN params USING (run_id) WHERE status = 'failed' "
-                  "AND name = 'speed' AND value = '2'"),
-            3);
+  EXPECT_EQ(
+      CountRows(db,
+                "SELECT count(*) FROM runs JOIN params USING (run_id) WHERE status = 'failed' "
+                "AND name = 'speed' AND value = '2'"),
+      3);
 }
 
 TEST(SweepRunner, LargeRecordsDoNotDeadlockThePipes) {
@@ -161,10 +163,10 @@ TEST(SweepRunner, LargeRecordsDoNotDeadlockThePipes) {
             {node, s, s * 0.1, node * 1.0 + static_cast<double>(spec.run), s * 0.5, true});
     return r;
   });
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM trajectories"), 4 * 50 * 1000);
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE status = 'ok'"), 4);
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM trajectories"), 4 * 50 * 1000);
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM runs WHERE status = 'ok'"), 4);
   EXPECT_EQ(
-      Count(db, "SELECT count(*) FROM trajectories WHERE node = 7 AND snapshot = 9 AND x = 11"),
+      CountRows(db, "SELECT count(*) FROM trajectories WHERE node = 7 AND snapshot = 9 AND x = 11"),
       1);  // run 4: x = 7 + 4
 }
 
@@ -189,8 +191,9 @@ TEST(SweepRunner, ResumeRunsOnlyWhatIsMissing) {
   const SweepSummary sum = runner.Run(specs, FakeRun);
   EXPECT_EQ(sum.skipped, 10u);
   EXPECT_EQ(sum.ran, 8u);
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE sweep = 's'"), 18);
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE sweep = 's' AND algorithm = 'fresh'"), 8);
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM runs WHERE sweep = 's'"), 18);
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM runs WHERE sweep = 's' AND algorithm = 'fresh'"),
+            8);
   for (const auto& [key, id] : pre) EXPECT_EQ(db.FindRun("s", key), id);
   // The failed run was not retried ...
   EXPECT_EQ(db.FindRun("s", specs[1].Key()), failed_id);
@@ -198,8 +201,8 @@ TEST(SweepRunner, ResumeRunsOnlyWhatIsMissing) {
   SweepRunner retry(db, {.sweep = "s", .jobs = 2, .retry_failed = true});
   const SweepSummary r2 = retry.Run(specs, FakeRun);
   EXPECT_EQ(r2.ran, 1u);
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE sweep = 's'"), 18);
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE sweep = 's' AND status = 'failed'"), 0);
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM runs WHERE sweep = 's'"), 18);
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM runs WHERE sweep = 's' AND status = 'failed'"), 0);
 }
 
 TEST(SweepRunner, DuplicateSpecsRunOnce) {
@@ -249,7 +252,7 @@ TEST(SweepRunner, KillNineOfTheParentThenResume) {
   {
     ResultsDb watcher(path.str(), "test");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-    while ((seen = Count(watcher, "SELECT count(*) FROM runs")) < 4 &&
+    while ((seen = CountRows(watcher, "SELECT count(*) FROM runs")) < 4 &&
            std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -263,17 +266,17 @@ TEST(SweepRunner, KillNineOfTheParentThenResume) {
   results::SqliteStatement check(db.Connection(), "PRAGMA integrity_check");
   ASSERT_TRUE(check.Step());
   EXPECT_EQ(check.Text(0), "ok");
-  const int64_t partial = Count(db, "SELECT count(*) FROM runs");
+  const int64_t partial = CountRows(db, "SELECT count(*) FROM runs");
   EXPECT_LT(partial, 18);
-  EXPECT_EQ(Count(db,
-                  "SELECT count(*) FROM runs r WHERE (SELECT count(*) FROM flows f WHERE "
-                  "f.run_id = r.run_id) != 1"),
+  EXPECT_EQ(CountRows(db,
+                      "SELECT count(*) FROM runs r WHERE (SELECT count(*) FROM flows f WHERE "
+                      "f.run_id = r.run_id) != 1"),
             0);
   const SweepSummary sum = SweepRunner(db, {.sweep = "s", .jobs = 2}).Run(specs, FakeRun);
   EXPECT_EQ(sum.skipped, static_cast<size_t>(partial));
   EXPECT_EQ(sum.ran, 18u - static_cast<size_t>(partial));
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs"), 18);
-  EXPECT_EQ(Count(db, "SELECT count(DISTINCT run_key) FROM runs"), 18);
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM runs"), 18);
+  EXPECT_EQ(CountRows(db, "SELECT count(DISTINCT run_key) FROM runs"), 18);
 }
 
 TEST(SweepRunner, ProgressReportsEveryRunAndEta) {

@@ -31,15 +31,15 @@ namespace {
 // Nodes at fixed positions, 802.11b at 11 Mbit/s (constant rate), the
 // default log-distance channel (n = 3) with optional obstacles, the internet
 // stack, and a flow monitor.
-struct Net {
+struct AppsNet {
   Simulation sim;
   NodeContainer nodes;
   std::vector<WifiNetDevice*> dev;
   FlowMonitor& mon;
 
-  explicit Net(std::vector<Vec2> positions, const ObstacleSet* obstacles = nullptr,
-               bool static_arp = false, SimulationConfig config = {},
-               PathLossLaw law = PathLossLaw::kLogDistance)
+  explicit AppsNet(std::vector<Vec2> positions, const ObstacleSet* obstacles = nullptr,
+                   bool static_arp = false, SimulationConfig config = {},
+                   PathLossLaw law = PathLossLaw::kLogDistance)
       : sim(config), mon(sim.Make<FlowMonitor>(sim)) {
     nodes = NodeContainer::Create(sim, positions.size());
     for (size_t i = 0; i < positions.size(); ++i) {
@@ -74,7 +74,7 @@ CbrConfig Cbr(Ipv4Address to, uint16_t port, uint32_t bytes, Time interval, Time
   return c;
 }
 
-PacketSink& Sink(Node& node, uint16_t port, FlowMonitor* mon) {
+PacketSink& InstallSink(Node& node, uint16_t port, FlowMonitor* mon) {
   PacketSinkConfig c;
   c.port = port;
   c.monitor = mon;
@@ -88,8 +88,8 @@ PacketSink& Sink(Node& node, uint16_t port, FlowMonitor* mon) {
 // [k, k+1) arrive in snapshot k: 100 per full snapshot, 100 * 500 * 8 / 1 s
 // = 400 000 bit/s in [1,2) and [2,3), nothing in [0,1) and [3,4).
 TEST(Apps, CbrOverTheStackGivesTheHandWorkedSnapshotSeries) {
-  Net net({{0, 0}, {10, 0}});
-  PacketSink& sink = Sink(net.nodes[1], 9, &net.mon);
+  AppsNet net({{0, 0}, {10, 0}});
+  PacketSink& sink = InstallSink(net.nodes[1], 9, &net.mon);
   CbrSource& src = net.sim.Make<CbrSource>(net.nodes[0], Cbr(net.Addr(1), 9, 500, MilliSeconds(10),
                                                              Seconds(1), Seconds(3), 1, &net.mon));
   net.mon.RegisterFlow(1, 0, 1);
@@ -123,8 +123,8 @@ TEST(Apps, CbrOverTheStackGivesTheHandWorkedSnapshotSeries) {
 }
 
 TEST(Apps, WithStaticArpEveryDatagramHasTheSameDelayAndNoJitter) {
-  Net net({{0, 0}, {10, 0}}, nullptr, /*static_arp=*/true);
-  Sink(net.nodes[1], 9, &net.mon);
+  AppsNet net({{0, 0}, {10, 0}}, nullptr, /*static_arp=*/true);
+  InstallSink(net.nodes[1], 9, &net.mon);
   net.sim.Make<CbrSource>(net.nodes[0], Cbr(net.Addr(1), 9, 500, MilliSeconds(10), Seconds(1),
                                             Seconds(2), 1, &net.mon));
   net.sim.RunUntil(Seconds(3));
@@ -158,8 +158,8 @@ struct LossyRun {
   std::vector<double> series;
 };
 LossyRun RunLossy(const ObstacleSet* obstacles) {
-  Net net({{0, 0}, {400, 0}}, obstacles, /*static_arp=*/true, {}, PathLossLaw::kFriis);
-  Sink(net.nodes[1], 9, &net.mon);
+  AppsNet net({{0, 0}, {400, 0}}, obstacles, /*static_arp=*/true, {}, PathLossLaw::kFriis);
+  InstallSink(net.nodes[1], 9, &net.mon);
   net.sim.Make<CbrSource>(net.nodes[0], Cbr(net.Addr(1), 9, 500, MilliSeconds(50), Seconds(1),
                                             Seconds(11), 1, &net.mon));
   net.sim.RunUntil(Seconds(20));
@@ -207,7 +207,7 @@ TEST(Apps, PartialObstructionDeliversWhatTheRetryLimitPredicts) {
 }
 
 TEST(Apps, CbrRateSetsTheInterval) {
-  Net net({{0, 0}, {10, 0}});
+  AppsNet net({{0, 0}, {10, 0}});
   CbrConfig c = Cbr(net.Addr(1), 9, 1000, Time(), Time(), Seconds(1), 1, nullptr);
   c.rate_bps = 1e6;  // 1000 * 8 bit / 1 Mbit/s = 8 ms
   EXPECT_EQ(net.sim.Make<CbrSource>(net.nodes[0], c).Interval(), MilliSeconds(8));
@@ -223,7 +223,7 @@ TEST(Apps, CbrRateSetsTheInterval) {
 }
 
 std::vector<Time> JitteredSendTimes(uint64_t seed, uint32_t flow) {
-  Net net({{0, 0}, {10, 0}}, nullptr, false, {.seed = seed, .run = 1});
+  AppsNet net({{0, 0}, {10, 0}}, nullptr, false, {.seed = seed, .run = 1});
   CbrConfig c = Cbr(net.Addr(1), 9, 100, MilliSeconds(10), Time(), Seconds(10), flow, nullptr);
   c.jitter = MilliSeconds(5);
   CbrSource& src = net.sim.Make<CbrSource>(net.nodes[0], c);
@@ -268,8 +268,8 @@ OnOffConfig OnOff(Ipv4Address to, uint16_t port, FlowMonitor* mon) {
 // Constant 400 ms off, 100 ms on, from 0 to 5 s: on periods begin at 0.4,
 // 0.9, ..., 4.9 s (10 of them), each sending at +0, +10, ..., +90 ms.
 TEST(Apps, OnOffWithConstantPeriodsSendsTenBurstsOfTen) {
-  Net net({{0, 0}, {10, 0}});
-  PacketSink& sink = Sink(net.nodes[1], 9, &net.mon);
+  AppsNet net({{0, 0}, {10, 0}});
+  PacketSink& sink = InstallSink(net.nodes[1], 9, &net.mon);
   OnOffConfig c = OnOff(net.Addr(1), 9, &net.mon);
   c.on_distribution = c.off_distribution = PeriodDistribution::kConstant;
   c.on_mean = MilliSeconds(100);
@@ -298,7 +298,7 @@ TEST(Apps, OnOffWithConstantPeriodsSendsTenBurstsOfTen) {
 // lasts 200 ms on average, so 100 s give ~500 bursts, ~5254 datagrams
 // (renewal-reward theorem). Counted at the source (tx trace).
 TEST(Apps, OnOffWithExponentialPeriodsMatchesTheRenewalExpectation) {
-  Net net({{0, 0}, {10, 0}});
+  AppsNet net({{0, 0}, {10, 0}});
   OnOffConfig c = OnOff(net.Addr(1), 9, nullptr);
   c.on_mean = c.off_mean = MilliSeconds(100);
   c.stop = Seconds(100);
@@ -315,7 +315,7 @@ TEST(Apps, OnOffWithExponentialPeriodsMatchesTheRenewalExpectation) {
 }
 
 TEST(Apps, SinkCountsOnlyWhileRunningAndUntaggedDatagramsAreNotMonitored) {
-  Net net({{0, 0}, {10, 0}});
+  AppsNet net({{0, 0}, {10, 0}});
   PacketSinkConfig sc;
   sc.port = 7;
   sc.start = Seconds(1);
@@ -332,11 +332,11 @@ TEST(Apps, SinkCountsOnlyWhileRunningAndUntaggedDatagramsAreNotMonitored) {
   EXPECT_EQ(sink.RxBytes(), 40u);
   EXPECT_EQ(sink.RxUntagged(), 1u);
   EXPECT_TRUE(net.mon.Flows().empty());
-  EXPECT_THROW(Sink(net.nodes[0], 0, nullptr), std::invalid_argument);
+  EXPECT_THROW(InstallSink(net.nodes[0], 0, nullptr), std::invalid_argument);
 }
 
 TEST(Apps, FlowHelperWiresSourceSinkAndMonitor) {
-  Net net({{0, 0}, {10, 0}, {0, 10}});
+  AppsNet net({{0, 0}, {10, 0}, {0, 10}});
   FlowHelper flows;
   flows.monitor = &net.mon;
   CbrFlow f1 =

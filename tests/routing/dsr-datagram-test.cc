@@ -14,20 +14,20 @@
 namespace swarmnet {
 namespace {
 
-Ipv4Address Node(uint8_t n) { return Ipv4Address(10, 0, 0, n); }
+Ipv4Address DatagramNode(uint8_t n) { return Ipv4Address(10, 0, 0, n); }
 
 // A data packet from node 1 to node 4 over 2 and 3: an Ack Request ahead of
 // the Source Route, then 8 octets of UDP-to-be.
 wire::DsrHeaderRepr DataHeader() {
-  return {
-      .next_header = wire::ip_protocol::kUdp,
-      .options = {wire::DsrAckRequestRepr{.identification = 5},
-                  wire::DsrSourceRouteRepr{.segments_left = 2, .addresses = {Node(2), Node(3)}}}};
+  return {.next_header = wire::ip_protocol::kUdp,
+          .options = {wire::DsrAckRequestRepr{.identification = 5},
+                      wire::DsrSourceRouteRepr{.segments_left = 2,
+                                               .addresses = {DatagramNode(2), DatagramNode(3)}}}};
 }
 
 wire::Ipv4Repr IpFor(const wire::DsrHeaderRepr& dsr, size_t payload, uint8_t protocol = 48) {
-  return {.src = Node(1),
-          .dst = Node(4),
+  return {.src = DatagramNode(1),
+          .dst = DatagramNode(4),
           .protocol = protocol,
           .ttl = 9,
           .identification = 77,
@@ -35,7 +35,7 @@ wire::Ipv4Repr IpFor(const wire::DsrHeaderRepr& dsr, size_t payload, uint8_t pro
 }
 
 // IPv4 header + DSR header + `payload` zero octets, emitted as a stack would.
-Packet Datagram(const wire::Ipv4Repr& ip, const wire::DsrHeaderRepr& dsr, size_t payload) {
+Packet DsrPacket(const wire::Ipv4Repr& ip, const wire::DsrHeaderRepr& dsr, size_t payload) {
   Packet p(payload);
   dsr.Emit(p.Prepend(dsr.BufferLen()));
   ip.Emit(p.Prepend(wire::Ipv4Repr::kHeaderLen));
@@ -45,7 +45,7 @@ Packet Datagram(const wire::Ipv4Repr& ip, const wire::DsrHeaderRepr& dsr, size_t
 TEST(DsrDatagramTest, ParsesIpAndDsrOnce) {
   const auto dsr = DataHeader();
   const auto ip = IpFor(dsr, 8);
-  const Packet p = Datagram(ip, dsr, 8);
+  const Packet p = DsrPacket(ip, dsr, 8);
   auto d = DsrDatagram::Parse(p, wire::ChecksumMode::kVerify);
   ASSERT_TRUE(d);
   EXPECT_EQ(d->ip, ip);
@@ -64,7 +64,7 @@ TEST(DsrDatagramTest, ParsesIpAndDsrOnce) {
 
 TEST(DsrDatagramTest, SourceRouteOffsetIsWhereARelayRewrites) {
   const auto dsr = DataHeader();
-  Packet p = Datagram(IpFor(dsr, 8), dsr, 8);
+  Packet p = DsrPacket(IpFor(dsr, 8), dsr, 8);
   auto d = DsrDatagram::Parse(p, wire::ChecksumMode::kVerify);
   ASSERT_TRUE(d);
   // What DsrRouting::Forward does with it.
@@ -81,7 +81,7 @@ TEST(DsrDatagramTest, SourceRouteOffsetIsWhereARelayRewrites) {
 TEST(DsrDatagramTest, PayloadParseAfterTheIpLayer) {
   const auto dsr = DataHeader();
   const auto ip = IpFor(dsr, 8);
-  Packet p = Datagram(ip, dsr, 8);
+  Packet p = DsrPacket(ip, dsr, 8);
   p.RemoveFront(wire::Ipv4Repr::kHeaderLen);  // as Ipv4 hands it to protocol 48
   auto d = DsrDatagram::ParsePayload(p, ip);
   ASSERT_TRUE(d);
@@ -94,10 +94,10 @@ TEST(DsrDatagramTest, PayloadParseAfterTheIpLayer) {
 
 TEST(DsrDatagramTest, ControlPacketWithoutSourceRoute) {
   const wire::DsrHeaderRepr dsr{
-      .options = {wire::DsrRouteRequestRepr{.identification = 3, .target = Node(4)}}};
+      .options = {wire::DsrRouteRequestRepr{.identification = 3, .target = DatagramNode(4)}}};
   auto ip = IpFor(dsr, 0);
   ip.dst = Ipv4Address::Broadcast();
-  auto d = DsrDatagram::Parse(Datagram(ip, dsr, 0), wire::ChecksumMode::kVerify);
+  auto d = DsrDatagram::Parse(DsrPacket(ip, dsr, 0), wire::ChecksumMode::kVerify);
   ASSERT_TRUE(d);
   EXPECT_TRUE(d->IsControl());
   EXPECT_EQ(d->SourceRoute(), nullptr);
@@ -107,7 +107,7 @@ TEST(DsrDatagramTest, ControlPacketWithoutSourceRoute) {
 
 TEST(DsrDatagramTest, NotDsr) {
   const auto dsr = DataHeader();
-  const Packet udp = Datagram(IpFor(dsr, 8, wire::ip_protocol::kUdp), dsr, 8);
+  const Packet udp = DsrPacket(IpFor(dsr, 8, wire::ip_protocol::kUdp), dsr, 8);
   auto d = DsrDatagram::Parse(udp, wire::ChecksumMode::kVerify);
   ASSERT_FALSE(d);
   EXPECT_EQ(d.error(), DsrDatagramError::kNotDsr);
@@ -115,7 +115,7 @@ TEST(DsrDatagramTest, NotDsr) {
 
 TEST(DsrDatagramTest, TruncatedOrCorrupted) {
   const auto dsr = DataHeader();
-  const Packet good = Datagram(IpFor(dsr, 8), dsr, 8);
+  const Packet good = DsrPacket(IpFor(dsr, 8), dsr, 8);
   auto error = [](const Packet& p, wire::ChecksumMode mode = wire::ChecksumMode::kVerify) {
     auto d = DsrDatagram::Parse(p, mode);
     EXPECT_FALSE(d);
@@ -138,7 +138,7 @@ TEST(DsrDatagramTest, TruncatedOrCorrupted) {
   const size_t cut = 6;
   auto ip = IpFor(dsr, 0);
   ip.payload_len = static_cast<uint16_t>(dsr.BufferLen() - cut);
-  Packet short_dsr = Datagram(ip, dsr, 0);
+  Packet short_dsr = DsrPacket(ip, dsr, 0);
   short_dsr.RemoveBack(cut);
   EXPECT_EQ(error(short_dsr), DsrDatagramError::kBadDsr);
   // Framing sound but an option malformed: Segs Left 3 with 2 addresses.

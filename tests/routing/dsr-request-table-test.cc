@@ -12,7 +12,7 @@ namespace swarmnet {
 namespace {
 
 const Ipv4Address kTarget(10, 0, 0, 9);
-Ipv4Address Node(uint32_t i) { return Ipv4Address(0x0A000000u + i); }
+Ipv4Address TableNode(uint32_t i) { return Ipv4Address(0x0A000000u + i); }
 
 TEST(DsrRequestTable, BackoffSequenceAndGiveUp) {
   DsrRequestTable table{DsrConfig{}};
@@ -56,18 +56,18 @@ TEST(DsrRequestTable, BackoffFollowsTheConfiguration) {
   EXPECT_EQ(table.OnRequestSent(kTarget, Time()), MilliSeconds(1000));  // 1200 capped
   EXPECT_TRUE(table.ShouldGiveUp(kTarget));
   // Targets are independent.
-  EXPECT_EQ(table.RequestsSent(Node(3)), 0u);
+  EXPECT_EQ(table.RequestsSent(TableNode(3)), 0u);
   EXPECT_EQ(table.DiscoveriesUnderWay(), 1u);
 }
 
 TEST(DsrRequestTable, SuppressesDuplicatesWithinTheIdWindow) {
   DsrRequestTable table{DsrConfig{}};  // 16 ids per initiator
-  const Ipv4Address init = Node(1);
+  const Ipv4Address init = TableNode(1);
   EXPECT_FALSE(table.SeenBefore(init, 7, kTarget));
   EXPECT_TRUE(table.SeenBefore(init, 7, kTarget));
   // Same id, other target, or other initiator: a different request.
-  EXPECT_FALSE(table.SeenBefore(init, 7, Node(50)));
-  EXPECT_FALSE(table.SeenBefore(Node(2), 7, kTarget));
+  EXPECT_FALSE(table.SeenBefore(init, 7, TableNode(50)));
+  EXPECT_FALSE(table.SeenBefore(TableNode(2), 7, kTarget));
   DsrRequestTable w{DsrConfig{}};
   for (uint16_t id = 0; id < 16; ++id) EXPECT_FALSE(w.SeenBefore(init, id, kTarget));
   for (uint16_t id = 0; id < 16; ++id) EXPECT_TRUE(w.SeenBefore(init, id, kTarget)) << id;
@@ -81,16 +81,16 @@ TEST(DsrRequestTable, SuppressesDuplicatesWithinTheIdWindow) {
 
 TEST(DsrRequestTable, KeepsAtMostRequestTableSizeInitiatorsLeastRecentlyUsedOut) {
   DsrRequestTable table{DsrConfig{}};  // 64 initiators
-  for (uint32_t i = 1; i <= 64; ++i) EXPECT_FALSE(table.SeenBefore(Node(i), 1, kTarget));
+  for (uint32_t i = 1; i <= 64; ++i) EXPECT_FALSE(table.SeenBefore(TableNode(i), 1, kTarget));
   EXPECT_EQ(table.InitiatorCount(), 64u);
   // Touch node 1, so node 2 is now the least recently used.
-  EXPECT_TRUE(table.SeenBefore(Node(1), 1, kTarget));
-  EXPECT_FALSE(table.SeenBefore(Node(65), 1, kTarget));
+  EXPECT_TRUE(table.SeenBefore(TableNode(1), 1, kTarget));
+  EXPECT_FALSE(table.SeenBefore(TableNode(65), 1, kTarget));
   EXPECT_EQ(table.InitiatorCount(), 64u);
-  EXPECT_TRUE(table.SeenBefore(Node(1), 1, kTarget));
-  EXPECT_TRUE(table.SeenBefore(Node(3), 1, kTarget));
-  EXPECT_FALSE(table.SeenBefore(Node(2), 1, kTarget));  // was evicted; now back, evicting 4
-  EXPECT_FALSE(table.SeenBefore(Node(4), 1, kTarget));
+  EXPECT_TRUE(table.SeenBefore(TableNode(1), 1, kTarget));
+  EXPECT_TRUE(table.SeenBefore(TableNode(3), 1, kTarget));
+  EXPECT_FALSE(table.SeenBefore(TableNode(2), 1, kTarget));  // was evicted; now back, evicting 4
+  EXPECT_FALSE(table.SeenBefore(TableNode(4), 1, kTarget));
   EXPECT_EQ(table.InitiatorCount(), 64u);
 }
 

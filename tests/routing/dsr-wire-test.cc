@@ -11,7 +11,7 @@
 namespace swarmnet::wire {
 namespace {
 
-Ipv4Address Node(uint8_t n) { return Ipv4Address(10, 0, 0, n); }
+Ipv4Address WireNode(uint8_t n) { return Ipv4Address(10, 0, 0, n); }
 
 template <class T>
 std::vector<uint8_t> EmitOption(const T& o) {
@@ -39,7 +39,7 @@ ParseError OptionError(const std::vector<uint8_t>& bytes) {
 
 TEST(DsrOptionTest, RouteRequest) {
   const DsrRouteRequestRepr rreq{
-      .identification = 0x1234, .target = Node(9), .addresses = {Node(1), Node(2)}};
+      .identification = 0x1234, .target = WireNode(9), .addresses = {WireNode(1), WireNode(2)}};
   const std::vector<uint8_t> expected = {
       0x01, 0x0e,              // type 1, Opt Data Len 6 + 4*2 = 14
       0x12, 0x34,              // Identification
@@ -50,13 +50,14 @@ TEST(DsrOptionTest, RouteRequest) {
   EXPECT_EQ(EmitOption(rreq), expected);
   EXPECT_EQ(ParseOption<DsrRouteRequestRepr>(expected), rreq);
   // The source's own request lists no addresses yet.
-  const DsrRouteRequestRepr first{.identification = 1, .target = Node(9)};
+  const DsrRouteRequestRepr first{.identification = 1, .target = WireNode(9)};
   EXPECT_EQ(EmitOption(first).size(), 8u);
   EXPECT_EQ(ParseOption<DsrRouteRequestRepr>(EmitOption(first)), first);
 }
 
 TEST(DsrOptionTest, RouteReply) {
-  const DsrRouteReplyRepr rrep{.last_hop_external = true, .addresses = {Node(1), Node(5), Node(9)}};
+  const DsrRouteReplyRepr rrep{.last_hop_external = true,
+                               .addresses = {WireNode(1), WireNode(5), WireNode(9)}};
   const std::vector<uint8_t> expected = {
       0x02, 0x0d,              // type 2, Opt Data Len 1 + 4*3 = 13
       0x80,                    // L = 1, Reserved 0
@@ -74,9 +75,9 @@ TEST(DsrOptionTest, RouteReply) {
 TEST(DsrOptionTest, RouteErrorNodeUnreachable) {
   const DsrRouteErrorRepr rerr{.error_type = DsrRouteErrorRepr::kNodeUnreachable,
                                .salvage = 3,
-                               .error_source = Node(5),
-                               .error_destination = Node(1),
-                               .unreachable_node = Node(7)};
+                               .error_source = WireNode(5),
+                               .error_destination = WireNode(1),
+                               .unreachable_node = WireNode(7)};
   const std::vector<uint8_t> expected = {
       0x03, 0x0e,              // type 3, Opt Data Len 10 + 4 = 14
       0x01,                    // Error Type NODE_UNREACHABLE
@@ -91,8 +92,8 @@ TEST(DsrOptionTest, RouteErrorNodeUnreachable) {
 
 TEST(DsrOptionTest, RouteErrorOtherTypes) {
   const DsrRouteErrorRepr unsupported{.error_type = DsrRouteErrorRepr::kOptionNotSupported,
-                                      .error_source = Node(2),
-                                      .error_destination = Node(1),
+                                      .error_source = WireNode(2),
+                                      .error_destination = WireNode(1),
                                       .unsupported_option = 0x85};
   const auto bytes = EmitOption(unsupported);
   ASSERT_EQ(bytes.size(), 13u);
@@ -101,15 +102,15 @@ TEST(DsrOptionTest, RouteErrorOtherTypes) {
   EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(bytes), unsupported);
 
   const DsrRouteErrorRepr flow{.error_type = DsrRouteErrorRepr::kFlowStateNotSupported,
-                               .error_source = Node(2),
-                               .error_destination = Node(1)};
+                               .error_source = WireNode(2),
+                               .error_destination = WireNode(1)};
   EXPECT_EQ(EmitOption(flow).size(), 12u);
   EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(EmitOption(flow)), flow);
 
   // Unknown error types (e.g. §7.3.1 UNKNOWN_FLOW = 129) keep their bytes.
   const DsrRouteErrorRepr unknown{.error_type = 129,
-                                  .error_source = Node(2),
-                                  .error_destination = Node(1),
+                                  .error_source = WireNode(2),
+                                  .error_destination = WireNode(1),
                                   .other_type_specific = {10, 0, 0, 9, 0x00, 0x2a}};
   EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(EmitOption(unknown)), unknown);
 }
@@ -119,7 +120,8 @@ TEST(DsrOptionTest, AckRequestAndAck) {
   EXPECT_EQ(EmitOption(req), (std::vector<uint8_t>{0xa0, 0x02, 0xab, 0xcd}));  // type 160
   EXPECT_EQ(ParseOption<DsrAckRequestRepr>(EmitOption(req)), req);
 
-  const DsrAckRepr ack{.identification = 7, .ack_source = Node(2), .ack_destination = Node(1)};
+  const DsrAckRepr ack{
+      .identification = 7, .ack_source = WireNode(2), .ack_destination = WireNode(1)};
   const std::vector<uint8_t> expected = {
       0x20, 0x0a,              // type 32, Opt Data Len 10
       0x00, 0x07,              // Identification
@@ -135,7 +137,7 @@ TEST(DsrOptionTest, SourceRoute) {
                               .last_hop_external = true,
                               .salvage = 5,
                               .segments_left = 2,
-                              .addresses = {Node(2), Node(3), Node(4)}};
+                              .addresses = {WireNode(2), WireNode(3), WireNode(4)}};
   const std::vector<uint8_t> expected = {
       0x60, 0x0e,  // type 96, Opt Data Len 2 + 4*3 = 14
       // F=0 L=1 Reservd=0000 Salvage=0101 Segs Left=000010:
@@ -155,7 +157,7 @@ TEST(DsrOptionTest, SourceRoute) {
   EXPECT_EQ(bits({.first_hop_external = true}), 0x8000);
   EXPECT_EQ(bits({.last_hop_external = true}), 0x4000);
   EXPECT_EQ(bits({.salvage = 15}), 0x03C0);
-  std::vector<Ipv4Address> many(63, Node(1));
+  std::vector<Ipv4Address> many(63, WireNode(1));
   EXPECT_EQ(bits({.segments_left = 63, .addresses = many}), 0x003F);
   EXPECT_EQ(EmitOption(DsrSourceRouteRepr{.addresses = many})[1], 254);
 }
@@ -172,8 +174,8 @@ TEST(DsrOptionTest, TypedViewsReadTheFigures) {
   EXPECT_EQ(sr->Salvage(), 5);
   EXPECT_EQ(sr->SegmentsLeft(), 2);
   ASSERT_EQ(sr->AddressCount(), 3u);
-  EXPECT_EQ(sr->Address(0), Node(2));
-  EXPECT_EQ(sr->Address(2), Node(4));
+  EXPECT_EQ(sr->Address(0), WireNode(2));
+  EXPECT_EQ(sr->Address(2), WireNode(4));
 
   const std::vector<uint8_t> rerr_bytes = {0x03, 0x0e, 0x01, 0xF3, 10, 0, 0, 5,
                                            10,   0,    0,    1,    10, 0, 0, 7};
@@ -181,9 +183,9 @@ TEST(DsrOptionTest, TypedViewsReadTheFigures) {
   ASSERT_TRUE(rerr);
   EXPECT_EQ(rerr->ErrorType(), DsrRouteErrorRepr::kNodeUnreachable);
   EXPECT_EQ(rerr->Salvage(), 3);  // the reserved nibble is not salvage
-  EXPECT_EQ(rerr->ErrorSource(), Node(5));
-  EXPECT_EQ(rerr->ErrorDestination(), Node(1));
-  EXPECT_EQ(rerr->UnreachableNode(), Node(7));
+  EXPECT_EQ(rerr->ErrorSource(), WireNode(5));
+  EXPECT_EQ(rerr->ErrorDestination(), WireNode(1));
+  EXPECT_EQ(rerr->UnreachableNode(), WireNode(7));
 
   // A typed check refuses an Opt Data Len its layout cannot have.
   const std::vector<uint8_t> short_ack = {0x20, 0x02, 0x00, 0x07};
@@ -194,16 +196,16 @@ TEST(DsrOptionTest, TypedViewsReadTheFigures) {
 TEST(DsrOptionTest, SettersRoundTripThroughParse) {
   // Every option written field by field through its mutable view parses to
   // the repr whose Emit writes the same bytes.
-  std::vector<uint8_t> rreq_bytes(DsrRouteRequestRepr{.addresses = {Node(1)}}.BufferLen(), 0);
+  std::vector<uint8_t> rreq_bytes(DsrRouteRequestRepr{.addresses = {WireNode(1)}}.BufferLen(), 0);
   rreq_bytes[0] = dsr_option_type::kRouteRequest;
   rreq_bytes[1] = static_cast<uint8_t>(rreq_bytes.size() - 2);
   auto rreq = DsrRouteRequestMutView::Check(*DsrOptionMutView::Check(rreq_bytes));
   ASSERT_TRUE(rreq);
   rreq->SetIdentification(0xBEEF);
-  rreq->SetTarget(Node(9));
-  rreq->SetAddress(0, Node(1));
+  rreq->SetTarget(WireNode(9));
+  rreq->SetAddress(0, WireNode(1));
   const DsrRouteRequestRepr rreq_repr{
-      .identification = 0xBEEF, .target = Node(9), .addresses = {Node(1)}};
+      .identification = 0xBEEF, .target = WireNode(9), .addresses = {WireNode(1)}};
   EXPECT_EQ(ParseOption<DsrRouteRequestRepr>(rreq_bytes), rreq_repr);
   EXPECT_EQ(EmitOption(rreq_repr), rreq_bytes);
 
@@ -212,8 +214,8 @@ TEST(DsrOptionTest, SettersRoundTripThroughParse) {
   ASSERT_TRUE(rrep);
   rrep->SetLastHopExternal(true);
   rrep->ClearReserved();
-  rrep->SetAddress(0, Node(3));
-  const DsrRouteReplyRepr rrep_repr{.last_hop_external = true, .addresses = {Node(3)}};
+  rrep->SetAddress(0, WireNode(3));
+  const DsrRouteReplyRepr rrep_repr{.last_hop_external = true, .addresses = {WireNode(3)}};
   EXPECT_EQ(ParseOption<DsrRouteReplyRepr>(rrep_bytes), rrep_repr);
   EXPECT_EQ(EmitOption(rrep_repr), rrep_bytes);
 
@@ -221,9 +223,10 @@ TEST(DsrOptionTest, SettersRoundTripThroughParse) {
   auto ack = DsrAckMutView::Check(*DsrOptionMutView::Check(ack_bytes));
   ASSERT_TRUE(ack);
   ack->SetIdentification(7);
-  ack->SetAckSource(Node(2));
-  ack->SetAckDestination(Node(1));
-  const DsrAckRepr ack_repr{.identification = 7, .ack_source = Node(2), .ack_destination = Node(1)};
+  ack->SetAckSource(WireNode(2));
+  ack->SetAckDestination(WireNode(1));
+  const DsrAckRepr ack_repr{
+      .identification = 7, .ack_source = WireNode(2), .ack_destination = WireNode(1)};
   EXPECT_EQ(ParseOption<DsrAckRepr>(ack_bytes), ack_repr);
   EXPECT_EQ(EmitOption(ack_repr), ack_bytes);
 
@@ -234,13 +237,13 @@ TEST(DsrOptionTest, SettersRoundTripThroughParse) {
   rerr->SetSalvage(0x1F);  // masked to 4 bits, reserved nibble kept...
   EXPECT_EQ(rerr_bytes[3], 0xFF);
   rerr->ClearReserved();  // ...until cleared
-  rerr->SetErrorSource(Node(2));
-  rerr->SetErrorDestination(Node(1));
+  rerr->SetErrorSource(WireNode(2));
+  rerr->SetErrorDestination(WireNode(1));
   rerr->SetUnsupportedOption(0x85);
   const DsrRouteErrorRepr rerr_repr{.error_type = DsrRouteErrorRepr::kOptionNotSupported,
                                     .salvage = 0x0F,
-                                    .error_source = Node(2),
-                                    .error_destination = Node(1),
+                                    .error_source = WireNode(2),
+                                    .error_destination = WireNode(1),
                                     .unsupported_option = 0x85};
   EXPECT_EQ(ParseOption<DsrRouteErrorRepr>(rerr_bytes), rerr_repr);
   EXPECT_EQ(EmitOption(rerr_repr), rerr_bytes);
@@ -251,7 +254,7 @@ TEST(DsrOptionTest, SegmentsLeftRewriteInPlace) {
                               .last_hop_external = true,
                               .salvage = 9,
                               .segments_left = 3,
-                              .addresses = {Node(2), Node(3), Node(4)}};
+                              .addresses = {WireNode(2), WireNode(3), WireNode(4)}};
   auto bytes = EmitOption(sr);
   bytes[2] |= 0x3C;  // set the reserved bits: the rewrite must keep them
   auto view = DsrSourceRouteMutView::Check(*DsrOptionMutView::Check(bytes));
@@ -338,7 +341,7 @@ TEST(DsrHeaderTest, EmitIsByteExact) {
   const DsrHeaderRepr h{
       .next_header = 17,
       .options = {DsrAckRequestRepr{.identification = 0x0102},
-                  DsrSourceRouteRepr{.segments_left = 1, .addresses = {Node(2)}}}};
+                  DsrSourceRouteRepr{.segments_left = 1, .addresses = {WireNode(2)}}}};
   const std::vector<uint8_t> expected = {
       0x11, 0x00, 0x00, 0x0c,  // Next Header UDP, F = 0, Payload Length 12
       0xa0, 0x02, 0x01, 0x02,  // Ack Request
@@ -355,7 +358,7 @@ TEST(DsrHeaderTest, EmitOverGarbageAndMutableOptions) {
   const DsrHeaderRepr h{
       .next_header = 17,
       .options = {DsrAckRequestRepr{.identification = 0x0102},
-                  DsrSourceRouteRepr{.segments_left = 1, .addresses = {Node(2)}}}};
+                  DsrSourceRouteRepr{.segments_left = 1, .addresses = {WireNode(2)}}}};
   std::vector<uint8_t> out(h.BufferLen() + 2, 0xFF);
   h.Emit(out);
   EXPECT_EQ(out[1], 0x00);              // F and the reserved bits written as zero
@@ -386,12 +389,13 @@ TEST(DsrHeaderTest, EmitOverGarbageAndMutableOptions) {
 TEST(DsrHeaderTest, ParseIterateAndRoundTrip) {
   const DsrHeaderRepr h{
       .next_header = kDsrNoNextHeader,
-      .options = {
-          DsrRouteRequestRepr{.identification = 9, .target = Node(4), .addresses = {Node(1)}},
-          DsrPad1Repr{}, DsrPadNRepr{.data_len = 1},
-          DsrRouteErrorRepr{
-              .error_source = Node(3), .error_destination = Node(1), .unreachable_node = Node(4)},
-          DsrUnknownOptionRepr{.type = 0x85, .data = {1, 2, 3}}}};
+      .options = {DsrRouteRequestRepr{
+                      .identification = 9, .target = WireNode(4), .addresses = {WireNode(1)}},
+                  DsrPad1Repr{}, DsrPadNRepr{.data_len = 1},
+                  DsrRouteErrorRepr{.error_source = WireNode(3),
+                                    .error_destination = WireNode(1),
+                                    .unreachable_node = WireNode(4)},
+                  DsrUnknownOptionRepr{.type = 0x85, .data = {1, 2, 3}}}};
   std::vector<uint8_t> bytes(h.BufferLen() + 3);
   h.Emit(bytes);
   bytes[h.BufferLen()] = 0xAA;  // payload after the header
@@ -409,7 +413,7 @@ TEST(DsrHeaderTest, ParseIterateAndRoundTrip) {
   ASSERT_TRUE(back);
   EXPECT_EQ(*back, h);
   ASSERT_NE(back->Find<DsrRouteErrorRepr>(), nullptr);
-  EXPECT_EQ(back->Find<DsrRouteErrorRepr>()->unreachable_node, Node(4));
+  EXPECT_EQ(back->Find<DsrRouteErrorRepr>()->unreachable_node, WireNode(4));
   EXPECT_EQ(back->Find<DsrAckRepr>(), nullptr);
 }
 

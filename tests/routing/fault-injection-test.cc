@@ -22,7 +22,7 @@ FaultInjector& Faults(Net& net) {
   return f;
 }
 
-void Cbr(Net& net, size_t from, size_t to, int count, Time gap, size_t bytes = 100) {
+void SendCbr(Net& net, size_t from, size_t to, int count, Time gap, size_t bytes = 100) {
   UdpSocket& tx = net.UdpOf(from).CreateSocket();
   const Ipv4Address dst = net.Addr(to);
   for (int k = 0; k < count; ++k) {
@@ -37,7 +37,7 @@ TEST(FaultInjection, DamageAboveTheFcsIsCaughtByTheIpv4AndUdpChecksums) {
   FaultInjector& faults = Faults(net);
   faults.Add({.kind = FaultKind::kCorrupt, .tx = 0, .rx = 1, .bits = 1, .above_fcs = true});
   const int n = 50;
-  Cbr(net, 0, 1, n, MilliSeconds(10));
+  SendCbr(net, 0, 1, n, MilliSeconds(10));
   net.sim.RunUntil(Seconds(2));
   EXPECT_TRUE(sink.got.empty());
   EXPECT_EQ(faults.Counts(0).bits_flipped, static_cast<uint64_t>(n));
@@ -59,7 +59,7 @@ TEST(FaultInjection, WithoutAboveFcsTheMacDropsTheFramesAndTheSenderRetries) {
   Sink sink(net, 1, 9);
   FaultInjector& faults = Faults(net);
   faults.Add({.kind = FaultKind::kCorrupt, .tx = 0, .rx = 1, .probability = 0.5});
-  Cbr(net, 0, 1, 50, MilliSeconds(10));
+  SendCbr(net, 0, 1, 50, MilliSeconds(10));
   net.sim.RunUntil(Seconds(2));
   // The MAC rejects the damaged copies (FCS) and the retries get through.
   EXPECT_GT(net.dev[1]->Mac().GetCounters().rx_errors, 10u);
@@ -73,7 +73,7 @@ TEST(FaultInjection, FlowStopsWhileTheReceiverIsDownAndResumesAfterRecovery) {
   Sink sink(net, 1, 9);
   FaultInjector& faults = Faults(net);
   faults.Add({.kind = FaultKind::kNodeDown, .node = 1, .start = Seconds(1), .end = Seconds(2)});
-  Cbr(net, 0, 1, 280, MilliSeconds(10));  // 0.1 s .. 2.89 s
+  SendCbr(net, 0, 1, 280, MilliSeconds(10));  // 0.1 s .. 2.89 s
   net.sim.RunUntil(Seconds(3));
   size_t before = 0, during = 0, after = 0;
   for (const auto& d : sink.got) {

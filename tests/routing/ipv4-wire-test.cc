@@ -224,7 +224,7 @@ TEST(Ipv4Test, BadChecksum) {
 }
 
 // Re-checksums a header after editing it.
-void FixChecksum(std::vector<uint8_t>& p) {
+void FixHeaderChecksum(std::vector<uint8_t>& p) {
   const size_t ihl = size_t{p[0] & 0x0Fu} * 4;
   p[10] = p[11] = 0;
   const uint16_t c = ComputeInternetChecksum(std::span(p).first(std::min(ihl, p.size())));
@@ -268,12 +268,12 @@ TEST(Ipv4Test, CheckErrors) {
 TEST(Ipv4Test, FragmentsUnsupported) {
   auto p = WikipediaPacket();
   p[6] = 0x20;  // MF
-  FixChecksum(p);
+  FixHeaderChecksum(p);
   EXPECT_EQ(Ipv4Repr::Parse(*Ipv4View::Check(p)).error(), ParseError::kUnsupported);
   p = WikipediaPacket();
   p[6] = 0x40;
   p[7] = 0x01;  // DF with offset 1 (8 octets)
-  FixChecksum(p);
+  FixHeaderChecksum(p);
   auto v = Ipv4View::Check(p);
   ASSERT_TRUE(v);
   EXPECT_EQ(v->FragmentOffset(), 1);

@@ -25,7 +25,7 @@ namespace {
 
 constexpr char kTshark[] = "/usr/bin/tshark";
 
-Ipv4Address Node(uint8_t n) { return Ipv4Address(10, 0, 0, n); }
+Ipv4Address PcapNode(uint8_t n) { return Ipv4Address(10, 0, 0, n); }
 
 // libpcap file format: 24-byte global header, then per packet a 16-byte record
 // header (ts_sec, ts_usec, incl_len, orig_len), all in the writer's byte order
@@ -73,8 +73,8 @@ std::vector<std::string> Split(const std::string& s, char sep) {
 }
 
 // IPv4 + optional DSR header + optional UDP datagram.
-std::vector<uint8_t> Packet(Ipv4Address src, Ipv4Address dst, const DsrHeaderRepr* dsr,
-                            const std::string& udp_payload, bool with_udp) {
+std::vector<uint8_t> Ipv4Bytes(Ipv4Address src, Ipv4Address dst, const DsrHeaderRepr* dsr,
+                               const std::string& udp_payload, bool with_udp) {
   const UdpRepr udp{
       .src_port = 4000, .dst_port = 5000, .payload_len = static_cast<uint16_t>(udp_payload.size())};
   const size_t dsr_len = dsr ? dsr->BufferLen() : 0;
@@ -101,32 +101,32 @@ TEST(RoutingPcapTsharkTest, TsharkDecodesOurBytes) {
 
   const DsrHeaderRepr rreq{
       .options = {DsrRouteRequestRepr{
-          .identification = 0x0101, .target = Node(4), .addresses = {Node(2)}}}};
+          .identification = 0x0101, .target = PcapNode(4), .addresses = {PcapNode(2)}}}};
   const DsrHeaderRepr rrep{
-      .options = {DsrRouteReplyRepr{.addresses = {Node(2), Node(3), Node(4)}}}};
+      .options = {DsrRouteReplyRepr{.addresses = {PcapNode(2), PcapNode(3), PcapNode(4)}}}};
   const DsrHeaderRepr rerr{
       .options = {DsrRouteErrorRepr{.error_type = DsrRouteErrorRepr::kNodeUnreachable,
                                     .salvage = 1,
-                                    .error_source = Node(2),
-                                    .error_destination = Node(1),
-                                    .unreachable_node = Node(3)}}};
+                                    .error_source = PcapNode(2),
+                                    .error_destination = PcapNode(1),
+                                    .unreachable_node = PcapNode(3)}}};
   const DsrHeaderRepr data{
       .next_header = ip_protocol::kUdp,
-      .options = {
-          DsrAckRequestRepr{.identification = 0x0033},
-          DsrSourceRouteRepr{.salvage = 2, .segments_left = 2, .addresses = {Node(2), Node(3)}}}};
-  const DsrHeaderRepr ack{
-      .options = {
-          DsrAckRepr{.identification = 0x0033, .ack_source = Node(2), .ack_destination = Node(1)},
-          DsrPad1Repr{}, DsrPadNRepr{.data_len = 1}}};
+      .options = {DsrAckRequestRepr{.identification = 0x0033},
+                  DsrSourceRouteRepr{
+                      .salvage = 2, .segments_left = 2, .addresses = {PcapNode(2), PcapNode(3)}}}};
+  const DsrHeaderRepr ack{.options = {DsrAckRepr{.identification = 0x0033,
+                                                 .ack_source = PcapNode(2),
+                                                 .ack_destination = PcapNode(1)},
+                                      DsrPad1Repr{}, DsrPadNRepr{.data_len = 1}}};
 
   const std::vector<std::vector<uint8_t>> packets = {
-      Packet(Node(1), Node(4), nullptr, "hello swarm", true),       // 1 UDP
-      Packet(Node(1), Ipv4Address::Broadcast(), &rreq, "", false),  // 2 RREQ
-      Packet(Node(4), Node(1), &rrep, "", false),                   // 3 RREP
-      Packet(Node(2), Node(1), &rerr, "", false),                   // 4 RERR
-      Packet(Node(1), Node(4), &data, "payload over dsr", true),    // 5 AckReq+SR+UDP
-      Packet(Node(2), Node(1), &ack, "", false),                    // 6 Ack+Pad1+PadN
+      Ipv4Bytes(PcapNode(1), PcapNode(4), nullptr, "hello swarm", true),     // 1 UDP
+      Ipv4Bytes(PcapNode(1), Ipv4Address::Broadcast(), &rreq, "", false),    // 2 RREQ
+      Ipv4Bytes(PcapNode(4), PcapNode(1), &rrep, "", false),                 // 3 RREP
+      Ipv4Bytes(PcapNode(2), PcapNode(1), &rerr, "", false),                 // 4 RERR
+      Ipv4Bytes(PcapNode(1), PcapNode(4), &data, "payload over dsr", true),  // 5 AckReq+SR+UDP
+      Ipv4Bytes(PcapNode(2), PcapNode(1), &ack, "", false),                  // 6 Ack+Pad1+PadN
   };
   const std::string path = testing::TempDir() + "swarmnet-routing-wire.pcap";
   WritePcap(path, 101, packets);
@@ -186,13 +186,13 @@ TEST(RoutingPcapTsharkTest, TsharkDecodesOurBytes) {
   // ARP in Ethernet II frames (dst, src, EtherType 0x0806).
   const ArpRepr request{.operation = ArpOperation::kRequest,
                         .sender_hw = Mac48Address::FromNodeIndex(0),
-                        .sender_ip = Node(1),
-                        .target_ip = Node(2)};
+                        .sender_ip = PcapNode(1),
+                        .target_ip = PcapNode(2)};
   const ArpRepr reply{.operation = ArpOperation::kReply,
                       .sender_hw = Mac48Address::FromNodeIndex(1),
-                      .sender_ip = Node(2),
+                      .sender_ip = PcapNode(2),
                       .target_hw = Mac48Address::FromNodeIndex(0),
-                      .target_ip = Node(1)};
+                      .target_ip = PcapNode(1)};
   std::vector<std::vector<uint8_t>> frames;
   for (const ArpRepr* a : {&request, &reply}) {
     std::vector<uint8_t> f(14 + 28);

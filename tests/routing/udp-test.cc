@@ -122,7 +122,7 @@ TEST(Udp, ClosedSocketReceivesNothing) {
 }
 
 // A UDP segment (header + data) as Ipv4 would hand it up.
-std::vector<uint8_t> Segment(Ipv4Address src, Ipv4Address dst, uint16_t port, size_t data) {
+std::vector<uint8_t> UdpSegment(Ipv4Address src, Ipv4Address dst, uint16_t port, size_t data) {
   wire::UdpRepr r{.src_port = 777, .dst_port = port, .payload_len = static_cast<uint16_t>(data)};
   std::vector<uint8_t> b(r.BufferLen());
   for (size_t i = 0; i < data; ++i) b[8 + i] = static_cast<uint8_t>(3 * i);
@@ -141,7 +141,7 @@ TEST(Udp, BadChecksumAndMalformedHeadersAreDroppedAndCounted) {
   auto inject = [&](const std::vector<uint8_t>& b) {
     udp.Receive(Packet::FromBytes(b), ip, *net.dev[1]);
   };
-  const auto good = Segment(ip.src, ip.dst, 9, 16);
+  const auto good = UdpSegment(ip.src, ip.dst, 9, 16);
   inject(good);
   ASSERT_EQ(sink.got.size(), 1u);
   EXPECT_EQ(sink.got[0].from_port, 777);
@@ -176,7 +176,7 @@ TEST(Udp, BadChecksumAndMalformedHeadersAreDroppedAndCounted) {
 TEST(Udp, BadChecksumInjectedAtTheIpv4EntryPointIsCountedByUdp) {
   Net net({{0, 0}, {10, 0}});
   Sink sink(net, 1, 9);
-  auto seg = Segment(net.Addr(0), net.Addr(1), 9, 10);
+  auto seg = UdpSegment(net.Addr(0), net.Addr(1), 9, 10);
   seg[9] ^= 0xFF;
   wire::Ipv4Repr ip;
   ip.src = net.Addr(0);

@@ -14,8 +14,8 @@
 namespace swarmnet {
 namespace {
 
-const WifiMode& B(double mbps) { return *FindMode(WifiStandard::k80211b, mbps); }
-const WifiMode& A(double mbps) { return *FindMode(WifiStandard::k80211a, mbps); }
+const WifiMode& ModeB(double mbps) { return *FindMode(WifiStandard::k80211b, mbps); }
+const WifiMode& ModeA(double mbps) { return *FindMode(WifiStandard::k80211a, mbps); }
 
 // Gaussian tail through Boost's normal distribution: an implementation of
 // Q independent of the erfc the model calls.
@@ -166,7 +166,7 @@ TEST(ErrorRateTest, NistModelMatchesNs3ReferenceValues) {
       {54, 23.0, 0.958, 0.001},  {54, 24.0, 0.999, 0.001},
   };
   for (const Point& pt : points) {
-    const double ps = ChunkSuccessRate(A(pt.mbps), DbToRatio(pt.snr_db), 2000 * 8);
+    const double ps = ChunkSuccessRate(ModeA(pt.mbps), DbToRatio(pt.snr_db), 2000 * 8);
     EXPECT_NEAR(ps, pt.ps, pt.tol) << pt.mbps << " Mbit/s at " << pt.snr_db << " dB";
   }
 }
@@ -195,7 +195,7 @@ TEST(ErrorRateTest, DsssModelMatchesNs3ReferenceValues) {
       {11, -85, 0.999, 0.001},     {11, -84, 1, 0.001},
   };
   for (const Point& pt : points) {
-    const double ps = ChunkSuccessRate(B(pt.mbps), sinr(pt.rss_dbm), bits);
+    const double ps = ChunkSuccessRate(ModeB(pt.mbps), sinr(pt.rss_dbm), bits);
     EXPECT_NEAR(ps, pt.ps, pt.tol) << pt.mbps << " Mbit/s at " << pt.rss_dbm << " dBm";
   }
 }
@@ -247,7 +247,7 @@ TEST(ErrorRateTest, FasterModesNeedMoreSinr) {
   // (ns-3's NIST curve for 2000 bytes crosses 88.5 % success at 4 dB).
   const double t6 = [&] {
     for (double db = 0; db <= 10; db += 0.01)
-      if (ChunkSuccessRate(A(6), DbToRatio(db), 8000) >= 0.9) return db;
+      if (ChunkSuccessRate(ModeA(6), DbToRatio(db), 8000) >= 0.9) return db;
     return 99.0;
   }();
   EXPECT_GT(t6, 3.0);
@@ -257,18 +257,18 @@ TEST(ErrorRateTest, FasterModesNeedMoreSinr) {
 TEST(ErrorRateTest, FrameSuccessIsHeaderTimesPayload) {
   const double sinr = DbToRatio(6.0);
   // DSSS long PLCP: 48 header bits at 1 Mbit/s DBPSK.
-  EXPECT_DOUBLE_EQ(FrameSuccessRate(B(11), Preamble::kLong, sinr, 1500),
-                   ChunkSuccessRate(B(1), sinr, 48) * ChunkSuccessRate(B(11), sinr, 12000));
+  EXPECT_DOUBLE_EQ(FrameSuccessRate(ModeB(11), Preamble::kLong, sinr, 1500),
+                   ChunkSuccessRate(ModeB(1), sinr, 48) * ChunkSuccessRate(ModeB(11), sinr, 12000));
   // Short PLCP: the header at 2 Mbit/s DQPSK.
-  EXPECT_DOUBLE_EQ(FrameSuccessRate(B(11), Preamble::kShort, sinr, 1500),
-                   ChunkSuccessRate(B(2), sinr, 48) * ChunkSuccessRate(B(11), sinr, 12000));
+  EXPECT_DOUBLE_EQ(FrameSuccessRate(ModeB(11), Preamble::kShort, sinr, 1500),
+                   ChunkSuccessRate(ModeB(2), sinr, 48) * ChunkSuccessRate(ModeB(11), sinr, 12000));
   // OFDM: SIGNAL at 6 Mbit/s, payload charged in whole symbols.
-  EXPECT_EQ(PayloadErrorBits(A(54), 1500), 56u * 216u);
-  EXPECT_DOUBLE_EQ(
-      FrameSuccessRate(A(54), Preamble::kLong, DbToRatio(22), 1500),
-      ChunkSuccessRate(A(6), DbToRatio(22), 24) * ChunkSuccessRate(A(54), DbToRatio(22), 56 * 216));
+  EXPECT_EQ(PayloadErrorBits(ModeA(54), 1500), 56u * 216u);
+  EXPECT_DOUBLE_EQ(FrameSuccessRate(ModeA(54), Preamble::kLong, DbToRatio(22), 1500),
+                   ChunkSuccessRate(ModeA(6), DbToRatio(22), 24) *
+                       ChunkSuccessRate(ModeA(54), DbToRatio(22), 56 * 216));
   // The robust header hardly ever fails where the payload gets through.
-  EXPECT_GT(ChunkSuccessRate(B(1), DbToRatio(2), 48), 0.999);
+  EXPECT_GT(ChunkSuccessRate(ModeB(1), DbToRatio(2), 48), 0.999);
 }
 
 }  // namespace

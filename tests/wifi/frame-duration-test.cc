@@ -11,24 +11,24 @@ const WifiMode& G(double mbps) { return *FindMode(WifiStandard::k80211g, mbps); 
 
 // Durations are whole microseconds; comparing integers keeps failure output
 // readable and proves there is no sub-microsecond residue.
-int64_t Us(Time t) {
+int64_t InUs(Time t) {
   EXPECT_EQ(t.NanoSeconds() % 1000, 0) << t.NanoSeconds() << " ns";
   return t.NanoSeconds() / 1000;
 }
 
-int64_t Ppdu(const WifiMode& m, Preamble p, uint32_t bytes) {
-  return Us(PpduDuration(m, p, bytes));
+int64_t PpduUs(const WifiMode& m, Preamble p, uint32_t bytes) {
+  return InUs(PpduDuration(m, p, bytes));
 }
 
 TEST(FrameDurationTest, DsssWorkedValues) {
   // 192 us long PLCP + 8 L / R, rounded up to whole microseconds.
-  EXPECT_EQ(Ppdu(B(1), Preamble::kLong, 1536), 192 + 12288);  // 12480
-  EXPECT_EQ(Ppdu(B(1), Preamble::kLong, kAckBytes), 304);
-  EXPECT_EQ(Ppdu(B(2), Preamble::kLong, kAckBytes), 248);
-  EXPECT_EQ(Ppdu(B(2), Preamble::kShort, kAckBytes), 96 + 56);
-  EXPECT_EQ(Ppdu(B(11), Preamble::kLong, 1500), 192 + 1091);  // ceil(12000 / 11) = 1091
-  EXPECT_EQ(Ppdu(B(11), Preamble::kShort, 1500), 96 + 1091);
-  EXPECT_EQ(Ppdu(B(5.5), Preamble::kLong, 1500), 192 + 2182);  // 12000 / 5.5 = 2181.8
+  EXPECT_EQ(PpduUs(B(1), Preamble::kLong, 1536), 192 + 12288);  // 12480
+  EXPECT_EQ(PpduUs(B(1), Preamble::kLong, kAckBytes), 304);
+  EXPECT_EQ(PpduUs(B(2), Preamble::kLong, kAckBytes), 248);
+  EXPECT_EQ(PpduUs(B(2), Preamble::kShort, kAckBytes), 96 + 56);
+  EXPECT_EQ(PpduUs(B(11), Preamble::kLong, 1500), 192 + 1091);  // ceil(12000 / 11) = 1091
+  EXPECT_EQ(PpduUs(B(11), Preamble::kShort, 1500), 96 + 1091);
+  EXPECT_EQ(PpduUs(B(5.5), Preamble::kLong, 1500), 192 + 2182);  // 12000 / 5.5 = 2181.8
 }
 
 TEST(FrameDurationTest, DsssMatchesNs3TxDurationTest) {
@@ -39,20 +39,20 @@ TEST(FrameDurationTest, DsssMatchesNs3TxDurationTest) {
   const int64_t us2[] = {4092, 4096, 4100, 4104};
   const int64_t us1[] = {8184, 8192, 8200, 8208};
   for (int i = 0; i < 4; ++i) {
-    EXPECT_EQ(Us(PayloadDuration(B(11), sizes[i])), us11[i]);
-    EXPECT_EQ(Ppdu(B(11), Preamble::kShort, sizes[i]), us11[i] + 96);
-    EXPECT_EQ(Ppdu(B(11), Preamble::kLong, sizes[i]), us11[i] + 192);
-    EXPECT_EQ(Ppdu(B(5.5), Preamble::kShort, sizes[i]), us55[i] + 96);
-    EXPECT_EQ(Ppdu(B(5.5), Preamble::kLong, sizes[i]), us55[i] + 192);
-    EXPECT_EQ(Ppdu(B(2), Preamble::kShort, sizes[i]), us2[i] + 96);
-    EXPECT_EQ(Ppdu(B(2), Preamble::kLong, sizes[i]), us2[i] + 192);
+    EXPECT_EQ(InUs(PayloadDuration(B(11), sizes[i])), us11[i]);
+    EXPECT_EQ(PpduUs(B(11), Preamble::kShort, sizes[i]), us11[i] + 96);
+    EXPECT_EQ(PpduUs(B(11), Preamble::kLong, sizes[i]), us11[i] + 192);
+    EXPECT_EQ(PpduUs(B(5.5), Preamble::kShort, sizes[i]), us55[i] + 96);
+    EXPECT_EQ(PpduUs(B(5.5), Preamble::kLong, sizes[i]), us55[i] + 192);
+    EXPECT_EQ(PpduUs(B(2), Preamble::kShort, sizes[i]), us2[i] + 96);
+    EXPECT_EQ(PpduUs(B(2), Preamble::kLong, sizes[i]), us2[i] + 192);
     // 1 Mbit/s cannot use the short PLCP: it is sent with the long one.
-    EXPECT_EQ(Ppdu(B(1), Preamble::kShort, sizes[i]), us1[i] + 192);
-    EXPECT_EQ(Ppdu(B(1), Preamble::kLong, sizes[i]), us1[i] + 192);
+    EXPECT_EQ(PpduUs(B(1), Preamble::kShort, sizes[i]), us1[i] + 192);
+    EXPECT_EQ(PpduUs(B(1), Preamble::kLong, sizes[i]), us1[i] + 192);
   }
-  EXPECT_EQ(Ppdu(B(11), Preamble::kLong, 1536), 1310);
-  EXPECT_EQ(Ppdu(B(11), Preamble::kLong, 76), 248);
-  EXPECT_EQ(Ppdu(B(11), Preamble::kLong, 14), 203);
+  EXPECT_EQ(PpduUs(B(11), Preamble::kLong, 1536), 1310);
+  EXPECT_EQ(PpduUs(B(11), Preamble::kLong, 76), 248);
+  EXPECT_EQ(PpduUs(B(11), Preamble::kLong, 14), 203);
 }
 
 TEST(FrameDurationTest, CckLengthExtension) {
@@ -75,7 +75,7 @@ TEST(FrameDurationTest, CckLengthExtension) {
     for (uint32_t octets = 1; octets <= 2400; ++octets) {
       const DsssLengthField f = DsssLength(B(rate), octets);
       ASSERT_EQ(DsssPsduBytes(B(rate), f), octets) << rate << " Mbit/s";
-      ASSERT_EQ(f.length_us, Us(PayloadDuration(B(rate), octets)));
+      ASSERT_EQ(f.length_us, InUs(PayloadDuration(B(rate), octets)));
     }
   }
   EXPECT_THROW(DsssLength(A(6), 100), std::invalid_argument);
@@ -83,17 +83,17 @@ TEST(FrameDurationTest, CckLengthExtension) {
 
 TEST(FrameDurationTest, OfdmWorkedValues) {
   // 16 us preamble + 4 us SIGNAL + 4 us * ceil((16 + 8 L + 6) / N_DBPS).
-  EXPECT_EQ(Ppdu(A(6), Preamble::kLong, kAckBytes), 44);  // ceil(134 / 24) = 6 symbols
+  EXPECT_EQ(PpduUs(A(6), Preamble::kLong, kAckBytes), 44);  // ceil(134 / 24) = 6 symbols
   EXPECT_EQ(OfdmSymbolCount(A(6), kAckBytes), 6u);
-  EXPECT_EQ(OfdmSymbolCount(A(54), 1500), 56u);            // 12022 / 216 = 55.66
-  EXPECT_EQ(Ppdu(A(54), Preamble::kLong, 1500), 244);      // 20 + 4 * 56
-  EXPECT_EQ(Ppdu(A(24), Preamble::kLong, kAckBytes), 28);  // ceil(134 / 96) = 2
+  EXPECT_EQ(OfdmSymbolCount(A(54), 1500), 56u);              // 12022 / 216 = 55.66
+  EXPECT_EQ(PpduUs(A(54), Preamble::kLong, 1500), 244);      // 20 + 4 * 56
+  EXPECT_EQ(PpduUs(A(24), Preamble::kLong, kAckBytes), 28);  // ceil(134 / 96) = 2
   // ns-3 tx-duration-test.cc reference values.
-  EXPECT_EQ(Ppdu(A(54), Preamble::kLong, 1536), 248);
-  EXPECT_EQ(Ppdu(A(54), Preamble::kLong, 76), 32);
-  EXPECT_EQ(Ppdu(A(54), Preamble::kLong, 14), 24);
+  EXPECT_EQ(PpduUs(A(54), Preamble::kLong, 1536), 248);
+  EXPECT_EQ(PpduUs(A(54), Preamble::kLong, 76), 32);
+  EXPECT_EQ(PpduUs(A(54), Preamble::kLong, 14), 24);
   // The preamble choice is meaningless for OFDM.
-  EXPECT_EQ(Ppdu(A(54), Preamble::kShort, 1536), 248);
+  EXPECT_EQ(PpduUs(A(54), Preamble::kShort, 1536), 248);
   // The OFDM frame-encoding example annex (Annex I of 802.11-2016): a
   // 100-octet PSDU at 36 Mbit/s fills 6 DATA symbols with 42 pad bits.
   EXPECT_EQ(OfdmSymbolCount(A(36), 100), 6u);
@@ -102,23 +102,23 @@ TEST(FrameDurationTest, OfdmWorkedValues) {
 
 TEST(FrameDurationTest, ErpOfdmAddsSignalExtension) {
   // ns-3 tx-duration-test.cc: ERP-OFDM = OFDM + 6 us.
-  EXPECT_EQ(Ppdu(G(54), Preamble::kLong, 1536), 254);
-  EXPECT_EQ(Ppdu(G(54), Preamble::kLong, 76), 38);
-  EXPECT_EQ(Ppdu(G(54), Preamble::kLong, 14), 30);
-  EXPECT_EQ(Us(SignalExtension(G(6))), 6);
-  EXPECT_EQ(Us(SignalExtension(A(6))), 0);
-  EXPECT_EQ(Us(SignalExtension(G(11))), 0);
+  EXPECT_EQ(PpduUs(G(54), Preamble::kLong, 1536), 254);
+  EXPECT_EQ(PpduUs(G(54), Preamble::kLong, 76), 38);
+  EXPECT_EQ(PpduUs(G(54), Preamble::kLong, 14), 30);
+  EXPECT_EQ(InUs(SignalExtension(G(6))), 6);
+  EXPECT_EQ(InUs(SignalExtension(A(6))), 0);
+  EXPECT_EQ(InUs(SignalExtension(G(11))), 0);
   // ERP-DSSS frames are plain HR/DSSS frames.
-  EXPECT_EQ(Ppdu(G(11), Preamble::kLong, 1500), 1283);
+  EXPECT_EQ(PpduUs(G(11), Preamble::kLong, 1500), 1283);
 }
 
 TEST(FrameDurationTest, PlcpParts) {
-  EXPECT_EQ(Us(PreambleDuration(B(2), Preamble::kLong)), 144);
-  EXPECT_EQ(Us(PlcpHeaderDuration(B(2), Preamble::kLong)), 48);
-  EXPECT_EQ(Us(PreambleDuration(B(2), Preamble::kShort)), 72);
-  EXPECT_EQ(Us(PlcpHeaderDuration(B(2), Preamble::kShort)), 24);
-  EXPECT_EQ(Us(PreambleDuration(A(6), Preamble::kLong)), 16);
-  EXPECT_EQ(Us(PlcpHeaderDuration(A(6), Preamble::kLong)), 4);
+  EXPECT_EQ(InUs(PreambleDuration(B(2), Preamble::kLong)), 144);
+  EXPECT_EQ(InUs(PlcpHeaderDuration(B(2), Preamble::kLong)), 48);
+  EXPECT_EQ(InUs(PreambleDuration(B(2), Preamble::kShort)), 72);
+  EXPECT_EQ(InUs(PlcpHeaderDuration(B(2), Preamble::kShort)), 24);
+  EXPECT_EQ(InUs(PreambleDuration(A(6), Preamble::kLong)), 16);
+  EXPECT_EQ(InUs(PlcpHeaderDuration(A(6), Preamble::kLong)), 4);
   EXPECT_EQ(PlcpHeaderBits(B(11)), 48u);
   EXPECT_EQ(PlcpHeaderBits(A(54)), 24u);
   // Header bits over header time is the header mode's rate.
@@ -141,34 +141,34 @@ TEST(FrameDurationTest, PlcpParts) {
 
 TEST(FrameDurationTest, MacTiming) {
   const MacTiming b = MacTimingFor(WifiStandard::k80211b);
-  EXPECT_EQ(Us(b.slot), 20);
-  EXPECT_EQ(Us(b.sifs), 10);
-  EXPECT_EQ(Us(b.difs), 50);
-  EXPECT_EQ(Us(b.eifs), 10 + 50 + 304);  // 364 us, the commonly quoted 802.11b EIFS
+  EXPECT_EQ(InUs(b.slot), 20);
+  EXPECT_EQ(InUs(b.sifs), 10);
+  EXPECT_EQ(InUs(b.difs), 50);
+  EXPECT_EQ(InUs(b.eifs), 10 + 50 + 304);  // 364 us, the commonly quoted 802.11b EIFS
   EXPECT_EQ(b.cw_min, 31u);
   EXPECT_EQ(b.cw_max, 1023u);
 
   const MacTiming a = MacTimingFor(WifiStandard::k80211a);
-  EXPECT_EQ(Us(a.slot), 9);
-  EXPECT_EQ(Us(a.sifs), 16);
-  EXPECT_EQ(Us(a.difs), 34);
-  EXPECT_EQ(Us(a.eifs), 16 + 34 + 44);  // 94 us
+  EXPECT_EQ(InUs(a.slot), 9);
+  EXPECT_EQ(InUs(a.sifs), 16);
+  EXPECT_EQ(InUs(a.difs), 34);
+  EXPECT_EQ(InUs(a.eifs), 16 + 34 + 44);  // 94 us
   EXPECT_EQ(a.cw_min, 15u);
   EXPECT_EQ(a.cw_max, 1023u);
 
   const MacTiming g_long = MacTimingFor(WifiStandard::k80211g, ErpSlot::kLong);
-  EXPECT_EQ(Us(g_long.slot), 20);
-  EXPECT_EQ(Us(g_long.sifs), 10);
-  EXPECT_EQ(Us(g_long.difs), 50);
-  EXPECT_EQ(Us(g_long.eifs), 364);  // ACK at 1 Mbit/s, the lowest mandatory ERP rate
+  EXPECT_EQ(InUs(g_long.slot), 20);
+  EXPECT_EQ(InUs(g_long.sifs), 10);
+  EXPECT_EQ(InUs(g_long.difs), 50);
+  EXPECT_EQ(InUs(g_long.eifs), 364);  // ACK at 1 Mbit/s, the lowest mandatory ERP rate
   EXPECT_EQ(g_long.cw_min, 31u);
   const MacTiming g_short = MacTimingFor(WifiStandard::k80211g, ErpSlot::kShort);
-  EXPECT_EQ(Us(g_short.slot), 9);
-  EXPECT_EQ(Us(g_short.difs), 28);
-  EXPECT_EQ(Us(g_short.eifs), 10 + 28 + 304);
+  EXPECT_EQ(InUs(g_short.slot), 9);
+  EXPECT_EQ(InUs(g_short.difs), 28);
+  EXPECT_EQ(InUs(g_short.eifs), 10 + 28 + 304);
   EXPECT_EQ(g_short.cw_min, 15u);
   // The slot choice only exists for ERP.
-  EXPECT_EQ(Us(MacTimingFor(WifiStandard::k80211b, ErpSlot::kShort).slot), 20);
+  EXPECT_EQ(InUs(MacTimingFor(WifiStandard::k80211b, ErpSlot::kShort).slot), 20);
 }
 
 }  // namespace

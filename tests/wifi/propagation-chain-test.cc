@@ -95,7 +95,7 @@ void ExpectSameChain(const PropagationChainConfig& c) {
   }
 }
 
-ObstacleSet World() {
+ObstacleSet ChainWorld() {
   ObstacleSet w;
   w.Add(Obstacle::Circle({12, 3}, 2));
   w.Add(Obstacle::Circle({18, 1}, 1));
@@ -114,7 +114,7 @@ TEST(PropagationChain, DefaultIsTheHelpersLogDistanceChain) {
 }
 
 TEST(PropagationChain, EveryLawShadowingAndObstructionMatchTheHandBuiltChain) {
-  const ObstacleSet world = World();
+  const ObstacleSet world = ChainWorld();
   for (PathLossLaw law :
        {PathLossLaw::kLogDistance, PathLossLaw::kFriis, PathLossLaw::kTwoRayGround}) {
     for (double sigma : {0.0, 4.0}) {
@@ -134,7 +134,7 @@ TEST(PropagationChain, EveryLawShadowingAndObstructionMatchTheHandBuiltChain) {
 }
 
 TEST(PropagationChain, ObstructionOptionsReachTheObstructionTerm) {
-  const ObstacleSet world = World();
+  const ObstacleSet world = ChainWorld();
   for (KnifeEdgeMethod k : {KnifeEdgeMethod::kExact, KnifeEdgeMethod::kApprox}) {
     for (MultiEdgeMethod m : {MultiEdgeMethod::kDeygout, MultiEdgeMethod::kEpsteinPeterson,
                               MultiEdgeMethod::kSingleWorst}) {
@@ -178,7 +178,7 @@ TEST(PropagationChain, BadOptionsThrow) {
 }
 
 TEST(PropagationChain, TheHelpersChannelUsesTheBuiltChain) {
-  const ObstacleSet world = World();
+  const ObstacleSet world = ChainWorld();
   Simulation sim({.seed = 5, .run = 2});
   NodeContainer nodes = NodeContainer::Create(sim, 2);
   nodes[0].Install<MobilityModel>(std::make_unique<ConstantPositionMobility>(Vec2{0, 2}));

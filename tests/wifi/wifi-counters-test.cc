@@ -51,11 +51,11 @@ TEST(WifiCounters, NamesAreTheMemberNames) {
                                       "ack_timeouts", "cts_timeouts", "rts_tx", "cts_rx", "ack_tx",
                                       "cts_tx", "drop_queue_full", "drop_retry_limit", "rx_data",
                                       "rx_duplicates", "rx_errors", "nav_updates", "nav_resets"}));
-  EXPECT_EQ(Names<WifiPhy::Counters>(),
-            (std::vector<std::string>{"tx", "rx_ok", "drop_below_sensitivity", "drop_sinr",
-                                      "drop_busy_rx", "drop_busy_tx", "drop_captured",
-                                      "drop_collision", "drop_aborted_by_tx", "drop_off",
-                                      "drop_fault", "captures"}));
+  EXPECT_EQ(
+      Names<WifiPhy::Counters>(),
+      (std::vector<std::string>{"tx", "rx_ok", "drop_below_sensitivity", "drop_sinr",
+                                "drop_busy_rx", "drop_busy_tx", "drop_captured", "drop_collision",
+                                "drop_aborted_by_tx", "drop_off", "drop_fault", "captures"}));
   EXPECT_EQ(Names<WirelessChannel::Counters>(),
             (std::vector<std::string>{"transmissions", "deliveries", "candidates", "below_floor",
                                       "loss_cache_hits", "loss_cache_misses", "grid_refreshes",
@@ -74,11 +74,11 @@ TEST(WifiCounters, AddCountersSumsEveryField) {
   for (const auto& f : DcfMac::Counters::kFields) EXPECT_EQ(a.*(f.member), 101 * v++) << f.name;
 }
 
-struct Net {
+struct CountersNet {
   Simulation sim;
   NodeContainer nodes;
   std::vector<WifiNetDevice*> dev;
-  explicit Net(std::vector<Vec2> at, WifiHelper wifi = {}) {
+  explicit CountersNet(std::vector<Vec2> at, WifiHelper wifi = {}) {
     nodes = NodeContainer::Create(sim, at.size());
     for (size_t i = 0; i < at.size(); ++i) {
       nodes[i].Install<MobilityModel>(std::make_unique<ConstantPositionMobility>(at[i]));
@@ -92,7 +92,7 @@ struct Net {
 TEST(WifiCounters, EveryMacDropIsCountedWhereItsTraceFires) {
   WifiHelper w;
   w.mac.queue_limit = 2;
-  Net net({{0, 0}, {5000, 0}}, w);  // out of range: every frame reaches the retry limit
+  CountersNet net({{0, 0}, {5000, 0}}, w);  // out of range: every frame reaches the retry limit
   DcfMac& mac = net.dev[0]->Mac();
   std::map<MacDropReason, uint64_t> traced;
   mac.drop.Connect([&](const Packet&, MacDropReason r) { ++traced[r]; });
@@ -109,7 +109,7 @@ TEST(WifiCounters, EveryMacDropIsCountedWhereItsTraceFires) {
 
 TEST(WifiCounters, EveryPhyDropIsCountedWhereItsTraceFires) {
   // Node 2 is beyond sensitivity of node 0; node 1 is switched off for a while.
-  Net net({{0, 0}, {10, 0}, {20000, 0}});
+  CountersNet net({{0, 0}, {10, 0}, {20000, 0}});
   std::vector<std::map<RxDropReason, uint64_t>> traced(3);
   for (size_t i = 0; i < 3; ++i) {
     net.dev[i]->Phy().rx_drop.Connect(

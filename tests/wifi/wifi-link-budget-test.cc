@@ -16,13 +16,13 @@
 namespace swarmnet {
 namespace {
 
-struct Net {
+struct BudgetNet {
   Simulation sim;
   ObstacleSet world;
   NodeContainer nodes;
   std::vector<WifiNetDevice*> dev;
   WirelessChannel* air = nullptr;
-  explicit Net(std::vector<Vec2> at, bool obstacle) {
+  explicit BudgetNet(std::vector<Vec2> at, bool obstacle) {
     if (obstacle) world.Add(Obstacle::Circle({20, 0.5}, 2));
     nodes = NodeContainer::Create(sim, at.size());
     for (size_t i = 0; i < at.size(); ++i) {
@@ -38,7 +38,7 @@ struct Net {
 const WifiMode& Control() { return *FindMode(WifiStandard::k80211b, 1); }
 
 TEST(WifiLinkBudget, InspectAgreesWithFrameSuccessRateAndSplitsTheLoss) {
-  Net net({{0, 0}, {40, 0}, {60, 0}}, true);
+  BudgetNet net({{0, 0}, {40, 0}, {60, 0}}, true);
   const WifiLinkBudget budget(Control());
   for (size_t a = 0; a < 3; ++a) {
     for (size_t b = 0; b < 3; ++b) {
@@ -57,7 +57,7 @@ TEST(WifiLinkBudget, InspectAgreesWithFrameSuccessRateAndSplitsTheLoss) {
 // sees the altitude as the frames do, so the connectivity graph judges AV
 // links by the 3D line-of-sight link and not as shadowed ground links.
 TEST(WifiLinkBudget, InspectUsesTheAltitudeOfAnAirborneEnd) {
-  Net net({{0, 0}, {40, 0}}, true);
+  BudgetNet net({{0, 0}, {40, 0}}, true);
   const WifiLinkBudget budget(Control());
   const auto ground = budget.Inspect(*net.dev[0], *net.dev[1], 104);
   ASSERT_GT(ground.obstruction_db, 1);  // the obstacle at (20, 0.5)
@@ -71,7 +71,7 @@ TEST(WifiLinkBudget, InspectUsesTheAltitudeOfAnAirborneEnd) {
 }
 
 TEST(WifiLinkBudget, InspectChangesNoChannelState) {
-  Net net({{0, 0}, {30, 0}}, false);
+  BudgetNet net({{0, 0}, {30, 0}}, false);
   const WifiLinkBudget budget(Control());
   const WirelessChannel::Counters before = net.air->GetCounters();
   for (int i = 0; i < 5; ++i) budget.Inspect(*net.dev[0], *net.dev[1], 104);
@@ -85,12 +85,12 @@ TEST(WifiLinkBudget, InspectChangesNoChannelState) {
 }
 
 TEST(WifiLinkBudget, MaxLinkRangeBoundsWhereAFrameCanDecode) {
-  Net probe({{0, 0}, {1, 0}}, false);
+  BudgetNet probe({{0, 0}, {1, 0}}, false);
   const double range = WifiLinkBudget::MaxLinkRangeM({probe.dev[0], probe.dev[1]});
   ASSERT_GT(range, 10);
   const WifiLinkBudget budget(Control());
-  Net inside({{0, 0}, {0.98 * range, 0}}, false);
-  Net outside({{0, 0}, {1.02 * range, 0}}, false);
+  BudgetNet inside({{0, 0}, {0.98 * range, 0}}, false);
+  BudgetNet outside({{0, 0}, {1.02 * range, 0}}, false);
   const double sensitivity = inside.dev[1]->Phy().Config().rx_sensitivity_dbm;
   EXPECT_GE(budget.Inspect(*inside.dev[0], *inside.dev[1], 104).rx_power_dbm, sensitivity);
   EXPECT_EQ(budget.Inspect(*outside.dev[0], *outside.dev[1], 104).success, 0);

@@ -23,14 +23,14 @@ struct TxReport {
   bool delivered;
 };
 
-struct Net {
+struct DeviceNet {
   Simulation sim;
   NodeContainer nodes;
   std::vector<WifiNetDevice*> dev;
   std::vector<int> received;
   std::vector<TxReport> reports;  // node 0's tx_status
 
-  explicit Net(std::vector<Vec2> positions) {
+  explicit DeviceNet(std::vector<Vec2> positions) {
     nodes = NodeContainer::Create(sim, positions.size());
     for (size_t i = 0; i < positions.size(); ++i) {
       nodes[i].Install<MobilityModel>(std::make_unique<ConstantPositionMobility>(positions[i]));
@@ -57,7 +57,7 @@ std::vector<uint8_t> Pattern(size_t n, uint8_t seed) {
 }
 
 TEST(WifiNetDevice, TxStatusReportsEachAcknowledgedSendOnceAsHandedOver) {
-  Net net({{0, 0}, {10, 0}});
+  DeviceNet net({{0, 0}, {10, 0}});
   const auto a = Pattern(300, 1), b = Pattern(45, 9);
   const Mac48Address to = net.dev[1]->Address();
   net.sim.ScheduleAt(MilliSeconds(1), [&] {
@@ -78,7 +78,7 @@ TEST(WifiNetDevice, TxStatusReportsEachAcknowledgedSendOnceAsHandedOver) {
 
 TEST(WifiNetDevice, TxStatusReportsAFailureAfterTheRetryLimitOnce) {
   // 5 km with Friis at 16 dBm is far below the -101 dBm sensitivity.
-  Net net({{0, 0}, {5000, 0}});
+  DeviceNet net({{0, 0}, {5000, 0}});
   const auto a = Pattern(200, 3);
   net.sim.ScheduleNow(
       [&] { net.dev[0]->Send(Packet::FromBytes(a), net.dev[1]->Address(), 0x0806); });
@@ -92,7 +92,7 @@ TEST(WifiNetDevice, TxStatusReportsAFailureAfterTheRetryLimitOnce) {
 }
 
 TEST(WifiNetDevice, BroadcastsGetNoTxStatus) {
-  Net net({{0, 0}, {10, 0}});
+  DeviceNet net({{0, 0}, {10, 0}});
   net.sim.ScheduleNow([&] { net.dev[0]->Send(Packet(100), Mac48Address::Broadcast(), 0x0800); });
   net.sim.Run();
   EXPECT_EQ(net.received[1], 1);
@@ -100,7 +100,7 @@ TEST(WifiNetDevice, BroadcastsGetNoTxStatus) {
 }
 
 TEST(WifiNetDevice, ALinkSwitchedOffNeitherSendsNorReceives) {
-  Net net({{0, 0}, {10, 0}});
+  DeviceNet net({{0, 0}, {10, 0}});
   NetDevice& d0 = *net.dev[0];
   NetDevice& d1 = *net.dev[1];
   EXPECT_TRUE(d0.IsLinkUp());
