@@ -281,8 +281,18 @@ if(TARGET swarmnet)
 
   # SIGKILL at 16 + 16 seeded random points of `swarmnet run` and `swarmnet
   # sweep`: integrity_check, no half-written run, resume completes exactly.
+  # Under the sanitizers 8 + 8, drawn the same way (half of each series in
+  # the last 15 % of the command, where results are written): the code
+  # killed and resumed is the same, what ASan adds is memory checking of it,
+  # and every kill costs up to a whole run of the instrumented program
+  # (docs/TESTING.md, "What scripts/test runs").
+  set(kill_random_kills 16)
+  if(SWARMNET_SANITIZE)
+    set(kill_random_kills 8)
+  endif()
   add_test(NAME sweep.kill-random COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiment/kill-random.sh
-    $<TARGET_FILE:swarmnet> ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-random-sweep.toml 16 14)
+    $<TARGET_FILE:swarmnet> ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-random-sweep.toml
+    ${kill_random_kills} 14)
   set_tests_properties(sweep.kill-random PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 600)
 
   # The bad-input corpus (docs/TESTING.md): every scenario and sweep file
