@@ -17,13 +17,15 @@ function(swarmnet_module_tests module)
     GTest::gtest GTest::gtest_main)
   target_include_directories(swarmnet-${module}-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   swarmnet_warnings(swarmnet-${module}-tests)
-  # Not a unity build even where CMAKE_UNITY_BUILD is on (scripts/test): test
-  # files each define their own helpers (Net, Bytes, B(), ...) in anonymous
-  # namespaces under the same names. (GoogleTest's header precompiled per
-  # program saved about 1 s of CPU per test file, but GCC 12 at -O2 then
-  # reported false -Warray-bounds errors on std::string operator+ in
-  # experiment tests, so it is not used.)
-  set_target_properties(swarmnet-${module}-tests PROPERTIES UNITY_BUILD OFF)
+  # A unity build where CMAKE_UNITY_BUILD is on (scripts/test), like the
+  # libraries: a program's files share translation units, so two test files
+  # of one module may not both define a file-local name (anonymous namespace,
+  # `static`), nor may a helper take the name of a type in the headers
+  # (`Packet`, `Node`): helpers are named after their file (`DeviceNet`,
+  # `PcapNode`; docs/TESTING.md, "Unity builds of the tests"). (GoogleTest's
+  # header precompiled per program saved about 1 s of CPU per test file, but
+  # GCC 12 at -O2 then reported false -Warray-bounds errors on std::string
+  # operator+ in experiment tests, so it is not used.)
   gtest_discover_tests(swarmnet-${module}-tests TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${module})
 endfunction()
@@ -299,8 +301,18 @@ if(TARGET swarmnet)
 
   # SIGKILL at 16 + 16 seeded random points of `swarmnet run` and `swarmnet
   # sweep`: integrity_check, no half-written run, resume completes exactly.
+  # Under the sanitizers 8 + 8, drawn the same way (half of each series in
+  # the last 15 % of the command, where results are written): the code
+  # killed and resumed is the same, what ASan adds is memory checking of it,
+  # and every kill costs up to a whole run of the instrumented program
+  # (docs/TESTING.md, "What scripts/test runs").
+  set(kill_random_kills 16)
+  if(SWARMNET_SANITIZE)
+    set(kill_random_kills 8)
+  endif()
   add_test(NAME sweep.kill-random COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiment/kill-random.sh
-    $<TARGET_FILE:swarmnet> ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-random-sweep.toml 16 14)
+    $<TARGET_FILE:swarmnet> ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-random-sweep.toml
+    ${kill_random_kills} 14)
   set_tests_properties(sweep.kill-random PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 600)
 
   # The bad-input corpus (docs/TESTING.md): every scenario and sweep file
