@@ -366,7 +366,7 @@ TEST(WorkerPool, EachWorkerRunsManySpecs) {
   const auto all = Specs();
   const std::vector<RunSpec> two(all.begin(), all.begin() + 2);
   SweepRunner(db2, {.sweep = "s", .jobs = 8}).Run(two, PidRun);
-  EXPECT_EQ(Count(db2, "SELECT count(*) FROM runs WHERE status = 'ok'"), 2);
+  EXPECT_EQ(CountRows(db2, "SELECT count(*) FROM runs WHERE status = 'ok'"), 2);
 }
 
 // A worker that crashes costs its run, recorded as before; a new fork takes
@@ -385,7 +385,7 @@ TEST(WorkerPool, CrashedWorkerIsReplacedAndTheSweepGoesOn) {
       });
   EXPECT_EQ(sum.ran, 18u);
   EXPECT_EQ(sum.failed, 2u);
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE status = 'ok'"), 16);
+  EXPECT_EQ(CountRows(db, "SELECT count(*) FROM runs WHERE status = 'ok'"), 16);
   const auto abort_id = db.FindRun("s", abort_key), kill_id = db.FindRun("s", kill_key);
   ASSERT_TRUE(abort_id && kill_id);
   EXPECT_EQ(db.ReadRun(*abort_id).error.rfind("worker died: signal " + std::to_string(SIGABRT), 0),
