@@ -108,6 +108,11 @@ class EventSlotPool {
     free_.push_back(slot);
   }
 
+  // Starts loading the slot of `k` (the event a queue will run next), so
+  // that the cache miss of a slot last touched long ago overlaps with the
+  // event running now instead of stalling the next pop.
+  void Prefetch(const EventKey& k) const { __builtin_prefetch(&SlotAt(k.Slot())); }
+
   // Destroys the callback of `k` if it is live (for Clear).
   void Discard(const EventKey& k) {
     if (IsStale(k)) return;
@@ -118,7 +123,10 @@ class EventSlotPool {
   size_t Pending() const { return pending_; }
 
  private:
-  struct Slot {
+  // One cache line per slot: the callback's 48 bytes, its operations
+  // pointer and the order key are 64 bytes, and the chunks are allocated on
+  // 64-byte boundaries, so running an event touches one line, not two.
+  struct alignas(64) Slot {
     Callback fn;
     uint64_t order = 0;  // key order of the pending event using it, 0 when free
   };
@@ -140,6 +148,7 @@ class EventSlotPool {
     return NewSlot();
   }
   uint32_t NewSlot();
+  static_assert(sizeof(Callback) + sizeof(uint64_t) == 64, "a slot fills one cache line");
   void Free(uint32_t slot) {
     Slot& s = SlotAt(slot);
     s.order = 0;
