@@ -13,6 +13,7 @@
 
 #include "alloc-counter.h"
 #include "radix-event-queue.h"
+#include "swarmnet/core/array-calendar-event-queue.h"
 #include "swarmnet/core/calendar-event-queue.h"
 #include "swarmnet/core/event-queue.h"
 #include "swarmnet/core/simulation.h"
@@ -64,7 +65,8 @@ BENCHMARK(BM_Hold_Simulation)->Arg(100)->Arg(10000)->Arg(1000000)->Unit(benchmar
 // --- the queue alone (no Simulation): the default 4-ary heap, the 8-ary
 // heap (the same code with eight children per node), the calendar
 // queue (swarmnet/core/calendar-event-queue.h, selectable behind Simulation
-// with -DSWARMNET_EVENT_QUEUE=calendar), and alternative 0: the same slots
+// with -DSWARMNET_EVENT_QUEUE=calendar), the calendar with buckets of one
+// cache line (array-calendar-event-queue.h), and alternative 0: the same slots
 // and callbacks over a radix heap (bench/radix-event-queue.h), measured and
 // not adopted.
 template <class Queue>
@@ -106,6 +108,12 @@ BENCHMARK_TEMPLATE(BM_Hold_SlotQueue, EightAryEventQueue)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_Hold_SlotQueue, CalendarEventQueue)
     ->Name("BM_Hold_Calendar")
+    ->Arg(100)
+    ->Arg(10000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Hold_SlotQueue, ArrayCalendarEventQueue)
+    ->Name("BM_Hold_ArrayCalendar")
     ->Arg(100)
     ->Arg(10000)
     ->Arg(1000000)

@@ -3,8 +3,8 @@
 // (Google Benchmark picks its iteration count by time, which makes callgrind
 // totals incomparable; this runs exactly --events events after a warm-up.)
 // --queue=simulation runs it through Simulation (whichever queue the build
-// chose with SWARMNET_EVENT_QUEUE); heap, heap8 (the 8-ary heap) and calendar
-// drive that queue alone.
+// chose with SWARMNET_EVENT_QUEUE); heap, heap8 (the 8-ary heap), calendar and
+// array-calendar (buckets of one cache line) drive that queue alone.
 // --lead=table replaces the exponential draw by a walk through 65 536 leads
 // drawn once before (the same distribution, no ziggurat per event), so that
 // the difference between the two is what the draw costs. The CPU time of the
@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmnet/core/array-calendar-event-queue.h"
 #include "swarmnet/core/calendar-event-queue.h"
 #include "swarmnet/core/command-line.h"
 #include "swarmnet/core/event-queue.h"
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
   CommandLine cmd("hold model with a fixed event count");
   cmd.Add("population", "pending events", population);
   cmd.Add("events", "events to execute after the warm-up", events);
-  cmd.Add("queue", "simulation, heap, heap8 (8-ary) or calendar", queue);
+  cmd.Add("queue", "simulation, heap, heap8 (8-ary), calendar or array-calendar", queue);
   cmd.Add("lead", "exponential (a draw per event) or table (65 536 leads drawn before)", lead);
   cmd.Parse(argc, argv);
   if (lead != "exponential" && lead != "table") {
@@ -130,9 +131,12 @@ int main(int argc, char** argv) {
     RunQueue<EightAryEventQueue>(population, events, table);
   } else if (queue == "calendar") {
     RunQueue<CalendarEventQueue>(population, events, table);
+  } else if (queue == "array-calendar") {
+    RunQueue<ArrayCalendarEventQueue>(population, events, table);
   } else {
     std::fprintf(stderr,
-                 "hold-model: --queue is '%s'; allowed: simulation, heap, heap8, calendar\n",
+                 "hold-model: --queue is '%s'; allowed: simulation, heap, heap8, calendar, "
+                 "array-calendar\n",
                  queue.c_str());
     return 2;
   }

@@ -1,5 +1,6 @@
-// The calendar queue (sim-core/include/swarmnet/core/calendar-event-queue.h)
-// against the default 4-ary heap (EventQueue), whose order is itself checked
+// The calendar queues (sim-core/include/swarmnet/core/calendar-event-queue.h,
+// with linked-list buckets, and array-calendar-event-queue.h, with buckets
+// of one cache line) against the default 4-ary heap (EventQueue), whose order is itself checked
 // against a reference model in event-queue-test.cc: the same random script
 // of inserts, cancellations, peeks and pops, with callbacks that insert and
 // cancel, must give exactly the same sequence on both queues. Time
@@ -10,6 +11,10 @@
 #include "swarmnet/core/calendar-event-queue.h"
 
 #include <gtest/gtest.h>
+
+#include <type_traits>
+
+#include "swarmnet/core/array-calendar-event-queue.h"
 
 #include <cstdint>
 #include <limits>
@@ -119,10 +124,11 @@ class Script {
   std::vector<Record> log_;
 };
 
+template <class Calendar>
 void ExpectSameOrder(Times times, uint64_t seeds, int steps) {
   for (uint64_t seed = 1; seed <= seeds; ++seed) {
     const auto want = Script<EventQueue>(seed, times).Run(steps);
-    const auto got = Script<CalendarEventQueue>(seed, times).Run(steps);
+    const auto got = Script<Calendar>(seed, times).Run(steps);
     ASSERT_EQ(got.size(), want.size()) << "seed " << seed;
     for (size_t i = 0; i < want.size(); ++i) {
       ASSERT_EQ(got[i], want[i]) << "seed " << seed << ", record " << i << ": '" << got[i].what
@@ -132,19 +138,32 @@ void ExpectSameOrder(Times times, uint64_t seeds, int steps) {
   }
 }
 
-TEST(CalendarEventQueue, SameOrderAsTheHeapWithTies) { ExpectSameOrder(Times::kTies, 3, 40000); }
-TEST(CalendarEventQueue, SameOrderAsTheHeapWithExponentialLeads) {
-  ExpectSameOrder(Times::kExponential, 3, 40000);
+template <class Calendar>
+class CalendarQueues : public ::testing::Test {};
+using Calendars = ::testing::Types<CalendarEventQueue, ArrayCalendarEventQueue>;
+struct CalendarName {
+  template <class Calendar>
+  static std::string GetName(int) {
+    return std::is_same_v<Calendar, CalendarEventQueue> ? "Lists" : "Arrays";
+  }
+};
+TYPED_TEST_SUITE(CalendarQueues, Calendars, CalendarName);
+
+TYPED_TEST(CalendarQueues, SameOrderAsTheHeapWithTies) {
+  ExpectSameOrder<TypeParam>(Times::kTies, 3, 40000);
 }
-TEST(CalendarEventQueue, SameOrderAsTheHeapWithLeadsOverFifteenDecades) {
-  ExpectSameOrder(Times::kDecades, 3, 40000);
+TYPED_TEST(CalendarQueues, SameOrderAsTheHeapWithExponentialLeads) {
+  ExpectSameOrder<TypeParam>(Times::kExponential, 3, 40000);
 }
-TEST(CalendarEventQueue, SameOrderAsTheHeapAtTheClocksExtremes) {
-  ExpectSameOrder(Times::kExtremes, 3, 40000);
+TYPED_TEST(CalendarQueues, SameOrderAsTheHeapWithLeadsOverFifteenDecades) {
+  ExpectSameOrder<TypeParam>(Times::kDecades, 3, 40000);
+}
+TYPED_TEST(CalendarQueues, SameOrderAsTheHeapAtTheClocksExtremes) {
+  ExpectSameOrder<TypeParam>(Times::kExtremes, 3, 40000);
 }
 
-TEST(CalendarEventQueue, EqualTimesPopInInsertionOrder) {
-  CalendarEventQueue q;
+TYPED_TEST(CalendarQueues, EqualTimesPopInInsertionOrder) {
+  TypeParam q;
   std::vector<int> ran;
   for (int i = 0; i < 10000; ++i) q.Insert(NanoSeconds(7), [&ran, i] { ran.push_back(i); });
   while (!q.Empty()) q.PopAndRun([](Time t) { EXPECT_EQ(t, NanoSeconds(7)); });
@@ -155,8 +174,9 @@ TEST(CalendarEventQueue, EqualTimesPopInInsertionOrder) {
 // The hold model: the queue adapts its day to the mean gap between events
 // (1 ms / 10 000 = 100 ns) and its ring to two buckets per pending event,
 // and then runs without allocating.
+template <class Calendar>
 struct Hold {
-  CalendarEventQueue* q;
+  Calendar* q;
   int64_t* now;
   RandomStream* rng;
   void operator()() const {
@@ -164,13 +184,14 @@ struct Hold {
   }
 };
 
-TEST(CalendarEventQueue, HoldModelAdaptsAndDoesNotAllocate) {
-  CalendarEventQueue q;
+TYPED_TEST(CalendarQueues, HoldModelAdaptsAndDoesNotAllocate) {
+  TypeParam q;
   RandomStream rng(1, 1, "hold");
   int64_t now = 0;
   auto set_now = [&now](Time t) { now = t.NanoSeconds(); };
   for (int i = 0; i < 10000; ++i) {
-    q.Insert(NanoSeconds(static_cast<int64_t>(rng.Exponential(1e6))), Hold{&q, &now, &rng});
+    q.Insert(NanoSeconds(static_cast<int64_t>(rng.Exponential(1e6))),
+             Hold<TypeParam>{&q, &now, &rng});
   }
   for (int i = 0; i < 200000; ++i) q.PopAndRun(set_now);
   EXPECT_EQ(q.BucketCountForTesting(), 32768u);
@@ -183,10 +204,10 @@ TEST(CalendarEventQueue, HoldModelAdaptsAndDoesNotAllocate) {
   EXPECT_EQ(q.Size(), 10000u);
 }
 
-TEST(CalendarEventQueue, ClearReleasesCaptures) {
+TYPED_TEST(CalendarQueues, ClearReleasesCaptures) {
   auto token = std::make_shared<int>(1);
   {
-    CalendarEventQueue q;
+    TypeParam q;
     for (int i = 0; i < 100; ++i) q.Insert(MicroSeconds(i * 37 % 11), [token] {});
     EXPECT_EQ(token.use_count(), 101);
     q.Clear();

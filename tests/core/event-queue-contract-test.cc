@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "alloc-counter.h"
+#include "swarmnet/core/array-calendar-event-queue.h"
 #include "swarmnet/core/calendar-event-queue.h"
 #include "swarmnet/core/event-queue.h"
 #include "swarmnet/core/random.h"
@@ -46,12 +47,14 @@ class EventQueueContract : public ::testing::Test {
   std::vector<int> ran_;
 };
 
-using Queues = ::testing::Types<EventQueue, EightAryEventQueue, CalendarEventQueue>;
+using Queues =
+    ::testing::Types<EventQueue, EightAryEventQueue, CalendarEventQueue, ArrayCalendarEventQueue>;
 struct QueueName {
   template <class Queue>
   static std::string GetName(int) {
     if constexpr (std::is_same_v<Queue, EventQueue>) return "Heap";
     if constexpr (std::is_same_v<Queue, EightAryEventQueue>) return "EightAryHeap";
+    if constexpr (std::is_same_v<Queue, ArrayCalendarEventQueue>) return "ArrayCalendar";
     return "Calendar";
   }
 };
