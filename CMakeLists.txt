@@ -20,8 +20,8 @@ option(SWARMNET_BUILD_EXAMPLES "Build the example scripts" ON)
 option(SWARMNET_BUILD_APPS "Build the swarmnet command (apps/)" ON)
 # The pending-event set behind Simulation (docs/PERFORMANCE.md, "Event queue:
 # the hold model"); both pop in the same order, so results do not depend on it.
-set(SWARMNET_EVENT_QUEUE "heap" CACHE STRING "Event queue behind Simulation: heap or calendar")
-set_property(CACHE SWARMNET_EVENT_QUEUE PROPERTY STRINGS heap calendar)
+set(SWARMNET_EVENT_QUEUE "heap" CACHE STRING "Event queue behind Simulation: heap, calendar or array-calendar")
+set_property(CACHE SWARMNET_EVENT_QUEUE PROPERTY STRINGS heap calendar array-calendar)
 option(SWARMNET_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz)" OFF)
 
 if(SWARMNET_SANITIZE)

@@ -16,8 +16,10 @@
 #include <vector>
 
 #include "swarmnet/core/event-id.h"
-#ifdef SWARMNET_EVENT_QUEUE_CALENDAR
+#if defined(SWARMNET_EVENT_QUEUE_CALENDAR)
 #include "swarmnet/core/calendar-event-queue.h"
+#elif defined(SWARMNET_EVENT_QUEUE_ARRAY_CALENDAR)
+#include "swarmnet/core/array-calendar-event-queue.h"
 #else
 #include "swarmnet/core/event-queue.h"
 #endif
@@ -128,10 +130,13 @@ class Simulation {
   // Declared before what it may hold references to... and cleared explicitly
   // in the destructor, so pending callbacks release their captures while
   // nodes and objects still exist.
-  // The queue type is chosen at configure time (-DSWARMNET_EVENT_QUEUE=heap
-  // or calendar); both pop in the same order, so results do not depend on it.
-#ifdef SWARMNET_EVENT_QUEUE_CALENDAR
+  // The queue type is chosen at configure time (-DSWARMNET_EVENT_QUEUE=heap,
+  // calendar or array-calendar); all pop in the same order, so results do
+  // not depend on it.
+#if defined(SWARMNET_EVENT_QUEUE_CALENDAR)
   CalendarEventQueue queue_;
+#elif defined(SWARMNET_EVENT_QUEUE_ARRAY_CALENDAR)
+  ArrayCalendarEventQueue queue_;
 #else
   EventQueue queue_;
 #endif
