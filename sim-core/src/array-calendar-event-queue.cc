@@ -32,54 +32,62 @@ void ArrayCalendarEventQueue::InsertCurrent(const Entry& e) {
   current_.insert(std::upper_bound(current_.begin(), current_.end(), e, Greater), e);
 }
 
-void ArrayCalendarEventQueue::PushFar(const Entry& e) {
-  far_.push_back(e);
-  std::push_heap(far_.begin(), far_.end(), Greater);
+void ArrayCalendarEventQueue::PushHeap(std::vector<Entry>& heap, const Entry& e) {
+  heap.push_back(e);
+  std::push_heap(heap.begin(), heap.end(), Greater);
+}
+
+ArrayCalendarEventQueue::Entry ArrayCalendarEventQueue::PopHeap(std::vector<Entry>& heap) {
+  const Entry e = heap.front();
+  std::pop_heap(heap.begin(), heap.end(), Greater);
+  heap.pop_back();
+  return e;
 }
 
 void ArrayCalendarEventQueue::Refill() {
   // current_ is empty, so every pending key's day is after today_. The next
-  // day to gather is the earlier of the next non-empty bucket's and the
-  // earliest far key's.
-  const uint64_t far_day =
-      far_.empty() ? std::numeric_limits<uint64_t>::max() : Day(far_.front().time);
+  // day to gather is the earliest of the next non-empty bucket's, the
+  // earliest overflow key's and the earliest far key's.
+  constexpr uint64_t kNone = std::numeric_limits<uint64_t>::max();
+  const uint64_t limit = std::min(overflow_.empty() ? kNone : Day(overflow_.front().time),
+                                  far_.empty() ? kNone : Day(far_.front().time));
   uint64_t d;
   if (ring_keys_ == 0) {
-    if (far_.empty()) throw std::logic_error("ArrayCalendarEventQueue: no event pending");
-    d = far_day;  // the ring is empty: jump
+    if (limit == kNone) throw std::logic_error("ArrayCalendarEventQueue: no event pending");
+    d = limit;  // no bucket holds a key: jump
     ++days_visited_;
   } else {
     // A bucket holds a key, so this stops inside the ring.
     d = today_ + 1;
-    while (d < far_day && count_[static_cast<size_t>(d) & mask_] == 0) ++d;
+    while (d < limit && count_[static_cast<size_t>(d) & mask_] == 0) ++d;
     days_visited_ += d - today_;
   }
   today_ = d;
-  // Every key in a bucket has that bucket's one day in (old today_, old
-  // today_ + ring), so bucket d holds day d's keys (none if the ring was
-  // empty); the rest of day d overflowed into far_.
-  const size_t b = static_cast<size_t>(d) & mask_;
-  const uint32_t c = count_[b];
-  for (uint32_t i = 0; i < c; ++i) {
-    const Entry& e = ring_[b].keys[i];
-    if (IsStale(e)) {
-      --stale_;
-    } else {
-      current_.push_back(e);
-    }
-  }
-  keys_gathered_ += c;
-  ring_keys_ -= c;
-  count_[b] = 0;
-  while (!far_.empty() && Day(far_.front().time) <= today_) {
-    const Entry e = far_.front();
-    std::pop_heap(far_.begin(), far_.end(), Greater);
-    far_.pop_back();
+  auto take = [this](const Entry& e) {
     ++keys_gathered_;
     if (IsStale(e)) {
       --stale_;
     } else {
       current_.push_back(e);
+    }
+  };
+  // Every key in a bucket has that bucket's one day in (old today_, old
+  // today_ + ring), so bucket d holds day d's keys (none if the ring was
+  // empty); the rest of day d is in overflow_ or (after a jump) far_.
+  const size_t b = static_cast<size_t>(d) & mask_;
+  const uint32_t c = count_[b];
+  for (uint32_t i = 0; i < c; ++i) take(ring_[b].keys[i]);
+  ring_keys_ -= c;
+  count_[b] = 0;
+  while (!overflow_.empty() && Day(overflow_.front().time) <= today_) take(PopHeap(overflow_));
+  while (!far_.empty() && Day(far_.front().time) <= today_) take(PopHeap(far_));
+  // The ring's end moved: far keys whose day it now covers move in.
+  while (!far_.empty() && Day(far_.front().time) - today_ < bucket_count_) {
+    const Entry e = PopHeap(far_);
+    if (IsStale(e)) {
+      --stale_;
+    } else {
+      PlaceInRing(Day(e.time), e);
     }
   }
   // Sort descending: by insertion for a few keys (a day holds one or two
@@ -131,8 +139,10 @@ void ArrayCalendarEventQueue::Rebuild(unsigned shift, size_t buckets) {
   for (size_t b = 0; b < bucket_count_; ++b) {
     for (uint32_t i = 0; i < count_[b]; ++i) keep(ring_[b].keys[i]);
   }
+  for (const Entry& e : overflow_) keep(e);
   for (const Entry& e : far_) keep(e);
   current_.clear();
+  overflow_.clear();
   far_.clear();
   ring_keys_ = 0;
   stale_ = 0;
@@ -166,8 +176,10 @@ void ArrayCalendarEventQueue::Clear() {
   for (size_t b = 0; b < bucket_count_; ++b) {
     for (uint32_t i = 0; i < count_[b]; ++i) pool_.Discard(ring_[b].keys[i]);
   }
+  for (const Entry& e : overflow_) pool_.Discard(e);
   for (const Entry& e : far_) pool_.Discard(e);
   current_.clear();
+  overflow_.clear();
   far_.clear();
   ring_keys_ = 0;
   std::fill(count_.begin(), count_.end(), uint8_t{0});

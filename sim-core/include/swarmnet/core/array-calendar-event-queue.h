@@ -14,9 +14,10 @@
 //   one line.
 // - Today's keys are sorted (descending, popped from the back) in
 //   `current_`; a key for today or earlier goes there by binary search.
-// - A key whose day is beyond the ring, or whose bucket is full, waits in a
-//   binary min-heap (`far_`); a day is gathered from its bucket and from
-//   the far keys of that day.
+// - A key whose bucket is full waits in a binary min-heap (`overflow_`), a
+//   key whose day is beyond the ring in another (`far_`); far keys move
+//   into the ring as its end advances. A day is gathered from its bucket
+//   and from the overflow keys of that day.
 // - Every max(4096, 2 x pending) pops the day length is set so that about
 //   1.5 keys fall in a visited day (few buckets overflow at that fill), and
 //   the ring to two buckets per pending event (about three mean lead times
@@ -81,7 +82,9 @@ class ArrayCalendarEventQueue {
 
   // Keys held including stale ones, the day length and the ring size; for
   // tests and benchmarks.
-  size_t KeyCountForTesting() const { return current_.size() + ring_keys_ + far_.size(); }
+  size_t KeyCountForTesting() const {
+    return current_.size() + ring_keys_ + overflow_.size() + far_.size();
+  }
   unsigned DayShiftForTesting() const { return shift_; }
   size_t BucketCountForTesting() const { return bucket_count_; }
 
@@ -110,16 +113,23 @@ class ArrayCalendarEventQueue {
       return;
     }
     if (d - today_ < bucket_count_) {
-      const size_t b = static_cast<size_t>(d) & mask_;
-      const uint8_t c = count_[b];
-      if (c < kPerBucket) [[likely]] {
-        ring_[b].keys[c] = e;
-        count_[b] = static_cast<uint8_t>(c + 1);
-        ++ring_keys_;
-        return;
-      }
+      PlaceInRing(d, e);
+    } else {
+      PushHeap(far_, e);
     }
-    PushFar(e);
+  }
+  // A key of day d in (today_, today_ + ring): into its bucket, or into
+  // overflow_ if the bucket is full.
+  [[gnu::always_inline]] void PlaceInRing(uint64_t d, const Entry& e) {
+    const size_t b = static_cast<size_t>(d) & mask_;
+    const uint8_t c = count_[b];
+    if (c < kPerBucket) [[likely]] {
+      ring_[b].keys[c] = e;
+      count_[b] = static_cast<uint8_t>(c + 1);
+      ++ring_keys_;
+      return;
+    }
+    PushHeap(overflow_, e);
   }
   void EnsureCurrent() {
     for (;;) {
@@ -134,7 +144,8 @@ class ArrayCalendarEventQueue {
     }
   }
   void InsertCurrent(const Entry& e);
-  void PushFar(const Entry& e);
+  static void PushHeap(std::vector<Entry>& heap, const Entry& e);
+  static Entry PopHeap(std::vector<Entry>& heap);
   void Refill();
   // pending: live events not counting the one being popped.
   void Adapt(size_t pending);
@@ -142,7 +153,8 @@ class ArrayCalendarEventQueue {
 
   EventSlotPool pool_;
   // Days [0, today_] are in current_, (today_, today_ + ring) in the ring
-  // or in far_, later days in far_.
+  // or in overflow_, later days in far_ (and, until the ring's end passes
+  // them, some of the ring's days too).
   uint64_t today_ = 0;
   unsigned shift_ = 10;  // 1.024 us days until the first adaptation
   size_t bucket_count_ = 0;
@@ -150,9 +162,10 @@ class ArrayCalendarEventQueue {
   std::unique_ptr<Bucket[], FreeBuckets> ring_;
   std::vector<uint8_t> count_;
   size_t ring_keys_ = 0;
-  std::vector<Entry> current_;  // sorted descending
-  std::vector<Entry> far_;      // min-heap
-  std::vector<Entry> scratch_;  // for rebuilds
+  std::vector<Entry> current_;   // sorted descending
+  std::vector<Entry> overflow_;  // min-heap
+  std::vector<Entry> far_;       // min-heap
+  std::vector<Entry> scratch_;   // for rebuilds
   // Adaptation statistics since the last check.
   uint64_t pops_ = 0;
   uint64_t next_check_ = 4096;
