@@ -59,8 +59,8 @@ std::string Receive(MPI_Comm comm, int source, int tag, MPI_Status* status) {
   return buffer;
 }
 
-SweepSummary Worker(MPI_Comm comm, const std::vector<results::RunSpec>& specs, const RunFn& run_fn,
-                    const std::string& version) {
+SweepSummary WorkerRank(MPI_Comm comm, const std::vector<results::RunSpec>& specs,
+                        const RunFn& run_fn, const std::string& version) {
   SweepSummary mine;
   Check(MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagReady, comm), "MPI_Send");
   while (true) {
@@ -130,7 +130,7 @@ SweepSummary RunSweepMpi(MPI_Comm comm, const std::vector<results::RunSpec>& spe
   int rank = 0, size = 1;
   Check(MPI_Comm_rank(comm, &rank), "MPI_Comm_rank");
   Check(MPI_Comm_size(comm, &size), "MPI_Comm_size");
-  if (rank != 0) return Worker(comm, specs, run_fn, options.sweep.swarmnet_version);
+  if (rank != 0) return WorkerRank(comm, specs, run_fn, options.sweep.swarmnet_version);
   try {
     results::ResultsDb db(options.db_path, options.sweep.swarmnet_version);
     SweepRunner runner(db, options.sweep);
