@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <exception>
 
 #include "swarmnet/core/command-line.h"
 #include "swarmnet/experiment/swarm-scenario.h"
@@ -17,17 +18,25 @@ using namespace swarmnet;
 
 int main(int argc, char** argv) {
   int64_t vehicles = 40, seed = 1;
-  double duration = 3, reuse = 0;
+  double duration = 3, reuse = 0, floor_dbm = SwarmScenario{}.delivery_floor_dbm;
   CommandLine cmd("one run of the swarm scenario, no database");
   cmd.Add("vehicles", "swarm.vehicles", vehicles);
   cmd.Add("duration", "simulated seconds", duration);
   cmd.Add("seed", "run.seed", seed);
   cmd.Add("obstruction-reuse", "radio.obstruction_reuse_m (0 = exact)", reuse);
+  cmd.Add("delivery-floor", "radio.delivery_floor_dbm", floor_dbm);
   cmd.Parse(argc, argv);
   SwarmScenario s =
       SwarmWorldScenario(static_cast<uint32_t>(vehicles), static_cast<uint64_t>(seed));
   s.duration = duration;
   s.obstruction_reuse_m = reuse;
+  s.delivery_floor_dbm = floor_dbm;
+  try {
+    s.Validate();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "swarm-run: %s\n", e.what());
+    return 2;
+  }
   const SwarmResult r = RunSwarmScenario(s);
   uint64_t rx = 0;
   for (const auto& f : r.flows) rx += f.rx_packets;

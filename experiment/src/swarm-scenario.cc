@@ -293,6 +293,10 @@ void SwarmScenario::Validate() const {
   NonNegative(log_distance_exponent, "radio.log_distance_exponent");
   NonNegative(shadowing_sigma_db, "radio.shadowing_sigma_db");
   NonNegative(obstruction_reuse_m, "radio.obstruction_reuse_m");
+  if (!(delivery_floor_dbm >= -200 && delivery_floor_dbm <= 0)) {
+    Bad("radio.delivery_floor_dbm",
+        "must be between -200 and 0 dBm, got " + Num(delivery_floor_dbm));
+  }
   NonNegative(capture_margin_db, "radio.capture_margin_db");
   ModelAccepts("radio.tx_power_dbm", [&] {
     WifiPhyConfig phy;

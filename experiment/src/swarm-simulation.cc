@@ -175,6 +175,7 @@ SwarmSimulation::SwarmSimulation(const SwarmScenario& scenario)
   channel.shadowing_sigma_db = sc.shadowing_sigma_db;
   channel.obstacles = sc.obstruction ? &world.Obstacles() : nullptr;
   channel.channel.obstruction_reuse_m = sc.obstruction_reuse_m;
+  channel.channel.delivery_floor_dbm = sc.delivery_floor_dbm;
   WifiHelper wifi;
   wifi.standard = sc.standard;
   wifi.rate_mbps = sc.data_rate_mbps;

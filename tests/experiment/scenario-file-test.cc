@@ -109,6 +109,26 @@ TEST(ScenarioFile, EveryFieldRoundTripsThroughToml) {
   EXPECT_EQ(back.link_pairs, "neighbours");
 }
 
+// radio.delivery_floor_dbm (issue #16): at the channel's default it is not
+// printed (a scenario from before the key prints and digests as it did);
+// otherwise it round-trips, and both the parser and Validate bound it.
+TEST(ScenarioFile, DeliveryFloorPrintedOnlyWhenNotTheDefault) {
+  SwarmScenario s = PaperScenario(3);
+  EXPECT_EQ(ToToml(s).find("delivery_floor_dbm"), std::string::npos);
+  for (const auto& [k, v] : EffectiveParams(s)) EXPECT_NE(k, "radio.delivery_floor_dbm");
+  ApplySet(s, "radio.delivery_floor_dbm=-101");
+  const std::string toml = ToToml(s);
+  EXPECT_NE(toml.find("delivery_floor_dbm = -101"), std::string::npos) << toml;
+  const SwarmScenario back = ParseScenario(toml, "dump.toml");
+  EXPECT_EQ(back.delivery_floor_dbm, -101);
+  EXPECT_EQ(EffectiveParams(back), EffectiveParams(s));
+  EXPECT_THROW(ApplySet(s, "radio.delivery_floor_dbm=5"), ScenarioError);
+  EXPECT_THROW(ApplySet(s, "radio.delivery_floor_dbm=-250"), ScenarioError);
+  SwarmScenario c = PaperScenario(3);
+  c.delivery_floor_dbm = std::nan("");
+  EXPECT_THROW(c.Validate(), std::invalid_argument);
+}
+
 // controller.terms.link.pairs: a mode name or an explicit list of vehicle
 // index pairs, from a file, --set and C++, printed back as written.
 TEST(ScenarioFile, LinkPairsTakeAnExplicitList) {
@@ -273,7 +293,7 @@ TEST(ScenarioFile, EffectiveParamsListsEveryDocumentedKey) {
     const bool hidden = key.rfind("swarm.", 0) == 0 ||
                         key.rfind("controller.terms.connectivity.", 0) == 0 ||
                         key == "controller.weights.connectivity" ||
-                        key == "radio.obstruction_reuse_m";
+                        key == "radio.obstruction_reuse_m" || key == "radio.delivery_floor_dbm";
     EXPECT_EQ(names.count(key), hidden ? 0u : 1u) << key;
   }
   EXPECT_EQ(names.size(), params.size()) << "duplicate parameter names";

@@ -235,6 +235,11 @@ const std::vector<Field<SwarmScenario>>& ScenarioFields() {
       {"radio.obstruction_reuse_m", SN_REF(S, s.obstruction_reuse_m), kNonNegative,
        "keep a link's obstruction loss while both ends stay this close [m]; an approximation "
        "for large swarms, 0 = exact on every packet (printed only when > 0)"},
+      {"radio.delivery_floor_dbm",
+       SN_REF(S, s.delivery_floor_dbm),
+       {-200, 0},
+       "signals weaker than this are not delivered, not even as interference [dBm]; sets the "
+       "channel's candidate range (printed only when not -120)"},
       {"radio.rts_cts", SN_REF(S, s.rts_cts), kAny, "RTS/CTS before unicast data"},
       {"radio.interference", SN_REF(S, s.interference), kAny,
        "how interference enters the SINR (docs/models/wifi-phy.md)"},
@@ -873,6 +878,11 @@ bool Printed(const SwarmScenario& s, std::string_view key) {
   }
   // Likewise the obstruction-reuse approximation, only when it is on.
   if (s.obstruction_reuse_m == 0 && key == "radio.obstruction_reuse_m") return false;
+  // And the delivery floor, only when it is not the channel's default.
+  if (s.delivery_floor_dbm == WirelessChannelConfig{}.delivery_floor_dbm &&
+      key == "radio.delivery_floor_dbm") {
+    return false;
+  }
   if (s.swarm.vehicles == 0) return key.rfind("swarm.", 0) != 0;
   return !IsGenerated(key);
 }

@@ -23,6 +23,7 @@
 #include "swarmnet/swarm/frame-overhead.h"
 #include "swarmnet/swarm/knowledge-exchange.h"
 #include "swarmnet/swarm/relay-service.h"
+#include "swarmnet/wifi/channel/wireless-channel.h"
 #include "swarmnet/wifi/phy/wifi-mode.h"
 #include "swarmnet/wifi/phy/wifi-phy.h"
 
@@ -204,6 +205,11 @@ struct SwarmScenario {
   // distance [m] (WirelessChannelConfig::obstruction_reuse_m, an
   // approximation for large swarms); 0: exact on every packet.
   double obstruction_reuse_m = 0;
+  // Signals weaker than this [dBm] are not delivered at all, not even as
+  // interference (WirelessChannelConfig::delivery_floor_dbm). It also sets
+  // the channel's candidate range. -120 is ~26 dB under the 802.11b noise
+  // floor; ns-3's YansWifiChannel drops below RxSensitivity, -101 dBm.
+  double delivery_floor_dbm = WirelessChannelConfig{}.delivery_floor_dbm;
   bool rts_cts = false;
   // The PHY's collision model (WifiPhyConfig; docs/models/wifi-phy.md).
   InterferenceModel interference = WifiPhyConfig{}.interference;
