@@ -79,6 +79,22 @@ TEST(DsrRequestTable, SuppressesDuplicatesWithinTheIdWindow) {
   EXPECT_TRUE(w.SeenBefore(init, 16, kTarget));
 }
 
+// The window is a ring: after it has wrapped more than once, exactly the last
+// request_table_ids pairs are remembered.
+TEST(DsrRequestTable, IdWindowKeepsTheLastPairsAfterWrappingTwice) {
+  DsrConfig c;
+  c.request_table_ids = 3;
+  DsrRequestTable t{c};
+  const Ipv4Address init = TableNode(1);
+  for (uint16_t id = 0; id < 8; ++id) EXPECT_FALSE(t.SeenBefore(init, id, kTarget)) << id;
+  for (uint16_t id = 5; id < 8; ++id) EXPECT_TRUE(t.SeenBefore(init, id, kTarget)) << id;
+  EXPECT_FALSE(t.SeenBefore(init, 4, kTarget));  // forgotten; now replaces 5, the oldest
+  EXPECT_FALSE(t.SeenBefore(init, 5, kTarget));
+  EXPECT_TRUE(t.SeenBefore(init, 4, kTarget));
+  EXPECT_TRUE(t.SeenBefore(init, 7, kTarget));  // 6 was replaced by 5, 7 is still there
+  EXPECT_FALSE(t.SeenBefore(init, 6, kTarget));
+}
+
 TEST(DsrRequestTable, KeepsAtMostRequestTableSizeInitiatorsLeastRecentlyUsedOut) {
   DsrRequestTable table{DsrConfig{}};  // 64 initiators
   for (uint32_t i = 1; i <= 64; ++i) EXPECT_FALSE(table.SeenBefore(TableNode(i), 1, kTarget));

@@ -74,15 +74,19 @@ bool DsrRequestTable::SeenBefore(Ipv4Address initiator, uint16_t identification,
       lru_.pop_back();
     }
     lru_.push_front(initiator);
-    it = initiators_.emplace(initiator, Initiator{{}, lru_.begin()}).first;
+    it = initiators_.emplace(initiator, Initiator{{}, 0, lru_.begin()}).first;
   } else {
     lru_.splice(lru_.begin(), lru_, it->second.lru);
   }
-  auto& seen = it->second.seen;
+  Initiator& in = it->second;
   const std::pair<uint16_t, Ipv4Address> key{identification, target};
-  if (std::find(seen.begin(), seen.end(), key) != seen.end()) return true;
-  if (seen.size() >= config_.request_table_ids) seen.pop_front();
-  seen.push_back(key);
+  if (std::find(in.seen.begin(), in.seen.end(), key) != in.seen.end()) return true;
+  if (in.seen.size() < config_.request_table_ids) {
+    in.seen.push_back(key);
+  } else {  // full: the oldest pair is the one at `next`
+    in.seen[in.next] = key;
+    in.next = (in.next + 1) % in.seen.size();
+  }
   return false;
 }
 

@@ -21,11 +21,11 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <list>
 #include <optional>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include "swarmnet/core/ipv4-address.h"
 #include "swarmnet/core/time.h"
@@ -81,9 +81,14 @@ class DsrRequestTable {
   };
   Time TimeoutAfter(uint32_t sent_before) const;
 
+  // The last request_table_ids (identification, target) pairs as a ring:
+  // a vector of at most that many, `next` the slot the next pair overwrites
+  // once it is full. (A std::deque here took a 512-byte block per
+  // initiator: 13 % of the heap of a 1 000-vehicle swarm, docs/PERFORMANCE.md.)
   struct Initiator {
-    std::deque<std::pair<uint16_t, Ipv4Address>> seen;  // oldest first
-    std::list<Ipv4Address>::iterator lru;               // position in lru_
+    std::vector<std::pair<uint16_t, Ipv4Address>> seen;
+    size_t next = 0;
+    std::list<Ipv4Address>::iterator lru;  // position in lru_
   };
 
   DsrConfig config_;
