@@ -46,9 +46,8 @@ ArpCache::Queued ArpCache::Enqueue(Ipv4Address ip, Packet datagram, Time now) {
 
 std::vector<Packet> ArpCache::Learn(Ipv4Address ip, Mac48Address mac, Time now) {
   Entry& e = entries_[ip];
-  std::vector<Packet> released(std::make_move_iterator(e.pending.begin()),
-                               std::make_move_iterator(e.pending.end()));
-  e.pending.clear();
+  std::vector<Packet> released = std::move(e.pending);
+  e.pending = {};  // (moved from: make it empty, holding nothing)
   e.state = ArpState::kAlive;
   e.mac = mac;
   e.retries = 0;
@@ -75,11 +74,8 @@ ArpCache::Timeout ArpCache::OnWaitReplyTimeout(Ipv4Address ip, Time now,
     e.expires = now + config_.wait_reply_timeout;
     return Timeout::kRetry;
   }
-  if (dropped != nullptr) {
-    dropped->assign(std::make_move_iterator(e.pending.begin()),
-                    std::make_move_iterator(e.pending.end()));
-  }
-  e.pending.clear();
+  if (dropped != nullptr) *dropped = std::move(e.pending);
+  e.pending = {};
   e.state = ArpState::kDead;
   e.expires = now + config_.dead_timeout;
   return Timeout::kGiveUp;

@@ -12,7 +12,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -36,7 +35,10 @@ class ArpCache {
     Mac48Address mac;
     Time expires;          // kAlive / kDead: when the entry goes; kWaitReply: next retry
     uint32_t retries = 0;  // requests re-sent so far
-    std::deque<Packet> pending;
+    // Datagrams waiting for the reply, oldest first. A vector, so that the
+    // many entries with none hold no storage (an empty std::deque holds a
+    // 512-byte block: 22 MB in a 1 000-vehicle swarm, docs/PERFORMANCE.md).
+    std::vector<Packet> pending;
   };
 
   // Current entry, expired ones treated as absent.
