@@ -244,6 +244,13 @@ if(TARGET swarmnet)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/experiment/relay-experiment-test.py
       ${PROJECT_SOURCE_DIR} $<TARGET_FILE:swarmnet> ${CMAKE_CURRENT_BINARY_DIR}/relay-experiment)
   set_tests_properties(validation.relay-experiment PROPERTIES LABELS validation TIMEOUT 600)
+  # scripts/delivery-floor-table (docs/models/wifi-phy.md, "The delivery
+  # floor") on a tiny sweep: a row per floor, paired changes, fewer
+  # deliveries at the higher floor, and a missing sweep file refused.
+  add_test(NAME validation.delivery-floor-table
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/delivery-floor-check.sh
+      ${PROJECT_SOURCE_DIR} $<TARGET_FILE:swarmnet> ${CMAKE_CURRENT_BINARY_DIR}/delivery-floor-table)
+  set_tests_properties(validation.delivery-floor-table PROPERTIES LABELS validation TIMEOUT 300)
 endif()
 
 # A user's script outside the tree builds against `cmake --install`.
