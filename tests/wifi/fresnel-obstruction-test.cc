@@ -377,6 +377,48 @@ TEST(FresnelObstructionTest, LossBoundIsBelowTheLossAndReachesWhatWasAsked) {
   }
 }
 
+// Deygout's construction steps where two edges compete for the main edge: a
+// link of the swarm built-in (N = 40, seed 1; four of its obstacles, the
+// ends' positions from one delivery of docs/models/propagation.md's
+// obstruction-reuse table) whose two worst edges have v = 0.9791 and 0.9754.
+// Moving each end by 3 mm swaps them, the sub-paths change, and the
+// Deygout total goes from 29.5 to 44.7 dB; Epstein-Peterson and the single
+// worst edge stay continuous. This is the model's, not a cache's: the
+// obstruction-reuse approximation's rare errors of 15-40 dB are such steps.
+TEST(FresnelObstructionTest, DeygoutStepsWhereTwoEdgesSwapAsMainEdge) {
+  ObstacleSet world;
+  world.Add(Obstacle::Circle({51.778812757983431, 14.896397066080137}, 3));
+  world.Add(Obstacle::Circle({42.363054793806889, 27.329637185629299}, 1.5));
+  world.Add(Obstacle::Circle({11.672919950990035, 57.466408300031482}, 1.5));
+  world.Add(Obstacle::Circle({33.23220386961632, 39.887585203114938}, 3));
+  const double lambda = 299792458.0 / 2.412e9;
+  const Vec2 a0{67.316573546277539, 2.7672104942917684}, b0{2.7642919342665531, 64.954226332033556};
+  const Vec2 a1{67.317422761483769, 2.770052647433709}, b1{2.7671131140902308, 64.955142817358691};
+  ASSERT_LT(Distance(a0, a1), 0.004);
+  ASSERT_LT(Distance(b0, b1), 0.004);
+  const auto loss = [&](MultiEdgeMethod m, Vec2 a, Vec2 b, std::vector<EdgeReport>* report) {
+    const FresnelObstructionLoss f(world, {.multi_edge = m});
+    return report != nullptr ? f.LossDb(a, b, lambda, report) : f.LossDb(a, b, lambda);
+  };
+  std::vector<EdgeReport> r0, r1;
+  const double deygout0 = loss(MultiEdgeMethod::kDeygout, a0, b0, &r0);
+  const double deygout1 = loss(MultiEdgeMethod::kDeygout, a1, b1, &r1);
+  EXPECT_NEAR(deygout0, 29.47, 0.01);
+  EXPECT_NEAR(deygout1, 44.71, 0.01);
+  // The two worst edges (obstacles 0 and 1) swap order.
+  const auto v_of = [](const std::vector<EdgeReport>& r, int id) -> double {
+    for (const EdgeReport& e : r)
+      if (e.obstacle_id == id) return e.v;
+    return NAN;
+  };
+  EXPECT_GT(v_of(r0, 0), v_of(r0, 1));
+  EXPECT_LT(v_of(r1, 0), v_of(r1, 1));
+  EXPECT_NEAR(v_of(r0, 0), v_of(r0, 1), 0.005);
+  for (MultiEdgeMethod m : {MultiEdgeMethod::kEpsteinPeterson, MultiEdgeMethod::kSingleWorst}) {
+    EXPECT_NEAR(loss(m, a0, b0, nullptr), loss(m, a1, b1, nullptr), 0.05);
+  }
+}
+
 TEST(FresnelObstructionTest, RejectsBadWavelength) {
   ObstacleSet world;
   FresnelObstructionLoss model(world);
