@@ -57,5 +57,25 @@ TEST(SpatialGrid, MovesRemovesAndRebins) {
   EXPECT_EQ(got, std::vector<uint32_t>{1});  // same cell after re-binning
 }
 
+// VisitStored hands out the position each point was last stored at, through
+// moves within a cell, across cells and removals, in insertion order.
+TEST(SpatialGrid, VisitStoredGivesTheLastStoredPositions) {
+  SpatialGrid grid(10.0);
+  grid.Update(0, {1, 1});
+  grid.Update(1, {2, 2});
+  grid.Update(2, {3, 3});
+  grid.Update(1, {4, 5});   // same cell
+  grid.Update(0, {15, 1});  // next cell
+  grid.Update(0, {5, 5});   // back: now after 1 and 2 in the cell
+  grid.Remove(2);
+  std::vector<std::pair<uint32_t, Vec2>> got;
+  grid.VisitStored({5, 5}, 4, [&](uint32_t id, Vec2 p) { got.emplace_back(id, p); });
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].first, 1u);
+  EXPECT_EQ(got[0].second, (Vec2{4, 5}));
+  EXPECT_EQ(got[1].first, 0u);
+  EXPECT_EQ(got[1].second, (Vec2{5, 5}));
+}
+
 }  // namespace
 }  // namespace swarmnet

@@ -16,17 +16,35 @@ TEST(LinkLossCache, ActsAsAMapThroughGrowth) {
       bool found = true;
       LinkLossCache::Entry& e = cache.Find(tx, rx * 7 + tx, &found);
       EXPECT_FALSE(found);
-      e.loss_db = tx * 1000.0 + rx;
-      ref[{tx, rx * 7 + tx}] = e.loss_db;
+      e.value = tx * 1000.0 + rx;
+      ref[{tx, rx * 7 + tx}] = e.value;
     }
   }
   EXPECT_EQ(cache.Size(), ref.size());
   for (const auto& [k, v] : ref) {
     bool found = false;
-    EXPECT_EQ(cache.Find(k.first, k.second, &found).loss_db, v);
+    EXPECT_EQ(cache.Find(k.first, k.second, &found).value, v);
     EXPECT_TRUE(found);
   }
   EXPECT_EQ(cache.Size(), ref.size());
+}
+
+// Prepare and Prefetch only warm memory: they add no entry and change none.
+TEST(LinkLossCache, PrefetchChangesNothing) {
+  LinkLossCache cache;
+  bool found = true;
+  cache.Find(3, 9, &found).value = 1.5;
+  EXPECT_FALSE(found);
+  cache.Prepare(7);  // a transmitter not seen before
+  for (uint32_t rx = 0; rx < 100; ++rx) {
+    cache.Prefetch(3, rx);
+    cache.Prefetch(7, rx);
+  }
+  EXPECT_EQ(cache.Size(), 1u);
+  EXPECT_EQ(cache.Find(3, 9, &found).value, 1.5);
+  EXPECT_TRUE(found);
+  cache.Find(7, 9, &found);
+  EXPECT_FALSE(found);
 }
 
 }  // namespace

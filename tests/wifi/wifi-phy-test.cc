@@ -454,6 +454,66 @@ TEST(WirelessChannel, SpatialIndexMatchesBruteForce) {
   EXPECT_LT(w.channel->GetCounters().candidates, static_cast<uint64_t>(n - 1));
 }
 
+// A node moving on a straight line from where it was attached, telling the
+// channel nothing more: the grid keeps its start until a refresh.
+class DriftingMobility : public MobilityModel {
+ public:
+  DriftingMobility(Vec2 start, Vec2 velocity) : start_(start), v_(velocity) {}
+  Vec2 Position(Time now) const override { return start_ + now.Seconds() * v_; }
+  Vec2 Velocity(Time) const override { return v_; }
+  double MaxSpeed() const override { return Norm(v_); }
+
+ private:
+  Vec2 start_, v_;
+};
+
+// The channel rejects a candidate from the position the grid stored for it,
+// before asking its mobility model: nodes that have drifted since they were
+// binned (up to 40 m here, below the refresh threshold) must still be found
+// exactly as a brute-force scan of their true positions would, those that
+// drifted into range as much as those that drifted out.
+TEST(WirelessChannel, StaleGridPositionsLoseNoReceiver) {
+  auto chain = std::make_unique<PropagationLossChain>();
+  chain->Emplace<LogDistanceLoss>();
+  WirelessChannelConfig cfg;
+  cfg.delivery_floor_dbm = -90;  // about 95 m under this law
+  cfg.refresh_drift_m = 50;
+  Simulation sim;
+  WirelessChannel& channel =
+      sim.Make<WirelessChannel>(sim, std::move(chain), ConstantSpeedPropagationDelay(), cfg);
+  RandomStream rng(3, 1, "drift");
+  const int n = 300;
+  std::vector<std::unique_ptr<DriftingMobility>> mob;
+  std::vector<std::unique_ptr<WifiPhy>> phys;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 start{rng.Uniform(-400, 400), rng.Uniform(-400, 400)};
+    // Every node at 10 m/s: half towards the transmitter's corner, half away.
+    Vec2 v = (i % 2 == 0 ? -1.0 : 1.0) * start;
+    v = Norm(v) > 0 ? v * (10 / Norm(v)) : Vec2{10, 0};
+    if (i == 0) v = {0, 0};  // the transmitter stays at its start
+    mob.push_back(std::make_unique<DriftingMobility>(i == 0 ? Vec2{} : start, v));
+    phys.push_back(std::make_unique<WifiPhy>(sim, WifiPhyConfig{}, static_cast<uint32_t>(i)));
+    channel.Attach(*phys.back(), *mob.back());
+  }
+  std::vector<int> got(n, 0);
+  channel.delivery.Connect([&](uint32_t, uint32_t rx, double) { ++got[rx]; });
+  const Time at = Seconds(2);  // 20 m drift, inside the 50 m before a refresh
+  sim.ScheduleAt(at, [&] { phys[0]->Send(Packet(20), Mode(WifiStandard::k80211b, 1)); });
+  sim.RunUntil(at + MilliSeconds(1));
+  EXPECT_EQ(channel.GetCounters().grid_refreshes, 0u);
+  int expected = 0, moved_in = 0;
+  for (int i = 1; i < n; ++i) {
+    const double d = Distance(Vec2{}, mob[i]->Position(at));
+    const double rx = 16.0206 - (46.6777 + 30 * std::log10(std::max(d, 1.0)));
+    const int expect = rx >= -90 ? 1 : 0;
+    expected += expect;
+    if (expect == 1 && Distance(Vec2{}, mob[i]->Position(Time())) > channel.MaxRangeM()) ++moved_in;
+    EXPECT_EQ(got[i], expect) << "node " << i << " at " << d << " m, " << rx << " dBm";
+  }
+  EXPECT_GT(expected, 10);
+  EXPECT_GT(moved_in, 0) << "no node drifted into range: the test would not test the filter";
+}
+
 TEST(WirelessChannel, LossIsCachedWhileNodesStayPut) {
   World w;
   WifiPhy& a = w.Add({0, 0});

@@ -10,22 +10,28 @@ void SpatialGrid::Update(uint32_t id, Vec2 p) {
   const uint64_t key = Key(CellOf(p.x), CellOf(p.y));
   if (w.present && w.key == key) {
     w.p = p;
+    FindIn(cells_[key], id)->p = p;
     return;
   }
   if (w.present) {
     auto& v = cells_[w.key];
-    v.erase(std::find(v.begin(), v.end(), id));
+    v.erase(FindIn(v, id));  // keeps the others' order: visits stay in insertion order
   } else {
     ++count_;
   }
-  cells_[key].push_back(id);
+  cells_[key].push_back(Member{id, p});
   w = Where{true, key, p};
+}
+
+std::vector<SpatialGrid::Member>::iterator SpatialGrid::FindIn(std::vector<Member>& cell,
+                                                               uint32_t id) {
+  return std::find_if(cell.begin(), cell.end(), [id](const Member& m) { return m.id == id; });
 }
 
 void SpatialGrid::Remove(uint32_t id) {
   if (id >= where_.size() || !where_[id].present) return;
   auto& v = cells_[where_[id].key];
-  v.erase(std::find(v.begin(), v.end(), id));
+  v.erase(FindIn(v, id));
   where_[id].present = false;
   --count_;
 }

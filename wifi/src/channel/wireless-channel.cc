@@ -154,7 +154,7 @@ double WirelessChannel::LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx, dou
     const double r2 = config_.obstruction_reuse_m * config_.obstruction_reuse_m;
     if (found && c.has_reusable && DistanceSquared(ptx, c.tx_at) <= r2 &&
         DistanceSquared(prx, c.rx_at) <= r2) {
-      const double loss = loss_->LossDbReusing(link, frequency_hz_, c.reusable_db);
+      const double loss = loss_->LossDbReusing(link, frequency_hz_, c.value);
       if (!c.lower_bound) {
         ++counters_.loss_cache_hits;
         return loss;
@@ -169,36 +169,34 @@ double WirelessChannel::LinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx, dou
     c.tx_at = ptx;
     c.rx_at = prx;
     c.has_reusable = true;
-    if (bounding) {
-      c.loss_db = loss_->LossBoundDb(link, frequency_hz_, enough_db, exact, &c.reusable_db);
-    } else {
-      c.loss_db = loss_->LossDb(link, frequency_hz_, &c.reusable_db);
-    }
+    const double loss = bounding
+                            ? loss_->LossBoundDb(link, frequency_hz_, enough_db, exact, &c.value)
+                            : loss_->LossDb(link, frequency_hz_, &c.value);
     c.lower_bound = !*exact;
-    return c.loss_db;
+    return loss;
   }
   if (found && c.tx_at == ptx && c.rx_at == prx) {
     // A bounded entry is a hit too: the link is where it was when bounded.
     ++counters_.loss_cache_hits;
-    if (!c.lower_bound) return c.loss_db;
+    if (!c.lower_bound) return c.value;
     if (std::isfinite(enough_db)) {
       *exact = false;
-      return c.loss_db;
+      return c.value;
     }
-    c.loss_db = loss_->LossDb(link, frequency_hz_);
+    c.value = loss_->LossDb(link, frequency_hz_);
     c.lower_bound = false;
-    return c.loss_db;
+    return c.value;
   }
   ++counters_.loss_cache_misses;
   c.tx_at = ptx;
   c.rx_at = prx;
   if (std::isfinite(enough_db)) {
-    c.loss_db = loss_->LossBoundDb(link, frequency_hz_, enough_db, exact);
+    c.value = loss_->LossBoundDb(link, frequency_hz_, enough_db, exact);
   } else {
-    c.loss_db = loss_->LossDb(link, frequency_hz_);
+    c.value = loss_->LossDb(link, frequency_hz_);
   }
   c.lower_bound = !*exact;
-  return c.loss_db;
+  return c.value;
 }
 
 double WirelessChannel::ExactLinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx) {
@@ -211,11 +209,10 @@ double WirelessChannel::ExactLinkLossDb(size_t tx, size_t rx, Vec2 ptx, Vec2 prx
   c.lower_bound = false;
   if (reusing_) {
     c.has_reusable = true;
-    c.loss_db = loss_->LossDb(Link(tx, rx, ptx, prx), frequency_hz_, &c.reusable_db);
-  } else {
-    c.loss_db = loss_->LossDb(Link(tx, rx, ptx, prx), frequency_hz_);
+    return loss_->LossDb(Link(tx, rx, ptx, prx), frequency_hz_, &c.value);
   }
-  return c.loss_db;
+  c.value = loss_->LossDb(Link(tx, rx, ptx, prx), frequency_hz_);
+  return c.value;
 }
 
 double WirelessChannel::RxPowerDbm(const WifiPhy& tx, const WifiPhy& rx, double tx_power_dbm) {
@@ -276,13 +273,33 @@ void WirelessChannel::Transmit(WifiPhy& sender, const PpduRef& ppdu) {
   const double drift = max_speed_ * (now - grid_time_).Seconds();
   const double range = max_range_m_;
   const double eirp = ppdu->tx.tx_power_dbm + sender.Config().tx_gain_db;
-  grid_.VisitCandidates(ptx, range + 2 * drift, [&](uint32_t r) {
+  // Gather first, then evaluate in the same order. A node binned farther
+  // than the query's own radius (range + 2 drift; no end has moved more than
+  // drift since it was binned) cannot be within range now, so it is
+  // rejected from the position stored beside it in the grid cell, without
+  // touching its End or asking its mobility model.
+  const size_t first = in_range_.size();  // Transmit is not re-entered, but stay safe
+  loss_cache_.Prepare(static_cast<uint32_t>(t));
+  const double query = range + 2 * drift;
+  const double reject2 = query * query * (1 + 1e-12);
+  grid_.VisitStored(ptx, query, [&](uint32_t r, Vec2 stored) {
     if (r == t) return;
     ++counters_.candidates;
+    if (DistanceSquared(ptx, stored) > reject2) return;
     const End& e = ends_[r];
     // A stationary node is where the grid put it: no call into its mobility model.
     const Vec2 prx = e.stationary ? e.binned : e.mobility->Position(now);
     if (DistanceSquared(ptx, prx) > range * range) return;
+    // The link's cache slot starts loading now; a few hundred of them fit
+    // in the L1 and L2 caches until the loop below reads them.
+    loss_cache_.Prefetch(static_cast<uint32_t>(t), r);
+    in_range_.push_back(InRange{r, prx});
+  });
+  const size_t last = in_range_.size();
+  for (size_t k = first; k < last; ++k) {
+    const uint32_t r = in_range_[k].index;
+    const Vec2 prx = in_range_[k].p;
+    const End& e = ends_[r];
     // Below the floor is all a loss above the budget needs to tell: the
     // chain may answer with a lower bound reaching it, which decides from
     // the same expression (the bound is at most the loss, so the received
@@ -297,7 +314,7 @@ void WirelessChannel::Transmit(WifiPhy& sender, const PpduRef& ppdu) {
     }
     if (rx_dbm < config_.delivery_floor_dbm) {
       ++counters_.below_floor;
-      return;
+      continue;
     }
     ++counters_.deliveries;
     delivery(sender.NodeId(), e.phy->NodeId(), rx_dbm);
@@ -308,11 +325,12 @@ void WirelessChannel::Transmit(WifiPhy& sender, const PpduRef& ppdu) {
       if (fault.Any()) {
         sim_.Schedule(delay_.Delay(ptx, prx),
                       [phy, ppdu, rx_w, fault] { phy->StartReceive(ppdu, rx_w, fault); });
-        return;
+        continue;
       }
     }
     sim_.Schedule(delay_.Delay(ptx, prx), [phy, ppdu, rx_w] { phy->StartReceive(ppdu, rx_w); });
-  });
+  }
+  in_range_.resize(first);
 }
 
 }  // namespace swarmnet

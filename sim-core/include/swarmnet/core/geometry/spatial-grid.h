@@ -29,13 +29,20 @@ class SpatialGrid {
   // (every cell the disc touches; callers check the exact distance).
   template <class F>
   void VisitCandidates(Vec2 p, double r, F&& f) const {
+    VisitStored(p, r, [&f](uint32_t id, Vec2) { f(id); });
+  }
+  // The same points, each with the position it was stored at. The position
+  // sits beside the id in the cell, so a caller can reject far points
+  // without touching anything else of theirs.
+  template <class F>
+  void VisitStored(Vec2 p, double r, F&& f) const {
     const int64_t x0 = CellOf(p.x - r), x1 = CellOf(p.x + r);
     const int64_t y0 = CellOf(p.y - r), y1 = CellOf(p.y + r);
     for (int64_t cx = x0; cx <= x1; ++cx) {
       for (int64_t cy = y0; cy <= y1; ++cy) {
         auto it = cells_.find(Key(cx, cy));
         if (it == cells_.end()) continue;
-        for (uint32_t id : it->second) f(id);
+        for (const Member& m : it->second) f(m.id, m.p);
       }
     }
   }
@@ -50,9 +57,15 @@ class SpatialGrid {
     uint64_t key = 0;
     Vec2 p;
   };
+  struct Member {
+    uint32_t id;
+    Vec2 p;
+  };
+  // The cell's member `id`, which must be there.
+  static std::vector<Member>::iterator FindIn(std::vector<Member>& cell, uint32_t id);
 
   double cell_;
-  std::unordered_map<uint64_t, std::vector<uint32_t>> cells_;
+  std::unordered_map<uint64_t, std::vector<Member>> cells_;
   std::vector<Where> where_;
   size_t count_ = 0;
 };

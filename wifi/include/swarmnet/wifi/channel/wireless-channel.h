@@ -174,6 +174,13 @@ class WirelessChannel : public Channel, public SimObject {
 
   FaultInjector* faults_ = nullptr;
   LinkLossCache loss_cache_;
+  // One transmission's receivers within range, gathered before their losses
+  // are looked up (so the lookups can be prefetched); reused, not reallocated.
+  struct InRange {
+    uint32_t index;
+    Vec2 p;
+  };
+  std::vector<InRange> in_range_;
   PpduPool pool_;
   uint64_t next_ppdu_id_ = 0;
   Counters counters_;
