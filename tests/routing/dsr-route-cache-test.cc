@@ -123,6 +123,22 @@ TEST(DsrRouteCache, RemoveLinkMergesRoutesThatBecomeIdentical) {
   EXPECT_EQ(cache.Routes(), std::vector<DsrRoute>{R({1, 2, 3})});
 }
 
+// A route cut by RemoveLink is found again as the route it now is: the
+// entry's fingerprint and member mask (what Add and Lookup scan first)
+// follow the cut.
+TEST(DsrRouteCache, ATruncatedRouteIsRelearntAndLookedUpAsItNowIs) {
+  DsrRouteCache cache(N(1), DsrConfig{});
+  cache.Add(R({1, 2, 3, 4}), Seconds(0));
+  EXPECT_EQ(cache.RemoveLink(N(3), N(4), Seconds(1)), 1u);
+  EXPECT_EQ(cache.Add(R({1, 2, 3}), Seconds(2)), DsrRouteCache::AddResult::kRefreshed);
+  EXPECT_EQ(cache.Size(), 1u);
+  EXPECT_FALSE(cache.Lookup(N(4), Seconds(2)));
+  EXPECT_EQ(cache.Lookup(N(3), Seconds(2)), R({1, 2, 3}));
+  // Many routes that share no destination: each lookup finds its own.
+  for (uint8_t h = 10; h < 60; ++h) cache.Add(R({1, 2, h}), Seconds(3));
+  for (uint8_t h = 10; h < 60; ++h) EXPECT_EQ(cache.Lookup(N(h), Seconds(3)), R({1, 2, h}));
+}
+
 TEST(DsrRouteCache, CapacityEvictsExpiredFirstThenLeastRecentlyUsed) {
   DsrConfig c;
   c.route_cache_capacity = 3;

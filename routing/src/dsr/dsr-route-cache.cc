@@ -33,6 +33,26 @@ DsrRouteCache::DsrRouteCache(Ipv4Address self, const DsrConfig& config)
   config.Validate();
 }
 
+uint64_t DsrRouteCache::RouteFingerprint(const DsrRoute& route) {
+  uint64_t h = 0x9e3779b97f4a7c15ull ^ route.size();
+  for (Ipv4Address a : route) {
+    h ^= a.ToUint32();
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 32;
+  }
+  return h;
+}
+
+uint64_t DsrRouteCache::MemberBit(Ipv4Address a) {
+  return uint64_t{1} << ((a.ToUint32() * 0x9e3779b1u) >> 26);
+}
+
+void DsrRouteCache::Summarize(Entry& e) {
+  e.fingerprint = RouteFingerprint(e.route);
+  e.members = 0;
+  for (Ipv4Address a : e.route) e.members |= MemberBit(a);
+}
+
 namespace {
 bool IsStrictPrefix(const DsrRoute& shorter, const DsrRoute& longer) {
   return shorter.size() < longer.size() &&
@@ -47,8 +67,9 @@ DsrRouteCache::AddResult DsrRouteCache::Add(const DsrRoute& route, Time now) {
   }
   // The common case first: a relay re-learns the route of every packet it
   // forwards. A cached route was loop-free when it went in.
+  const uint64_t fingerprint = RouteFingerprint(route);
   for (Entry& e : entries_) {
-    if (e.route == route) {
+    if (e.fingerprint == fingerprint && e.route == route) {
       Touch(e, now);
       ++counters_.refreshed;
       return AddResult::kRefreshed;
@@ -63,6 +84,7 @@ DsrRouteCache::AddResult DsrRouteCache::Add(const DsrRoute& route, Time now) {
   std::erase_if(entries_, [&](const Entry& e) { return IsStrictPrefix(e.route, route); });
   MakeRoom(now);
   entries_.push_back(Entry{route, now, next_seq_++});
+  Summarize(entries_.back());
   ++counters_.added;
   return AddResult::kAdded;
 }
@@ -81,9 +103,10 @@ void DsrRouteCache::MakeRoom(Time now) {
 std::ptrdiff_t DsrRouteCache::Best(Ipv4Address dst, Time now, size_t* hops) const {
   std::ptrdiff_t best = -1;
   size_t best_hops = 0;
+  const uint64_t dst_bit = MemberBit(dst);
   for (size_t i = 0; i < entries_.size(); ++i) {
     const Entry& e = entries_[i];
-    if (Expired(e, now)) continue;
+    if ((e.members & dst_bit) == 0 || Expired(e, now)) continue;
     // Index 0 is self: a route to ourselves is not a route.
     auto it = std::find(e.route.begin() + 1, e.route.end(), dst);
     if (it == e.route.end()) continue;
@@ -155,6 +178,7 @@ size_t DsrRouteCache::RemoveLink(Ipv4Address a, Ipv4Address b, Time now) {
       continue;
     }
     ++counters_.truncated;
+    Summarize(e);
     kept.push_back(std::move(e));
   }
   // Truncation can leave two entries with the same route: keep one, with the
@@ -165,7 +189,7 @@ size_t DsrRouteCache::RemoveLink(Ipv4Address a, Ipv4Address b, Time now) {
   for (Entry& e : kept) {
     bool covered = false;
     for (Entry& u : unique) {
-      if (u.route == e.route) {
+      if (u.fingerprint == e.fingerprint && u.route == e.route) {
         if (e.seq > u.seq) {
           u.last_used = e.last_used;
           u.seq = e.seq;

@@ -117,11 +117,21 @@ class DsrRouteCache {
   Ipv4Address Self() const { return self_; }
 
  private:
+  // A relay re-learns the route of every packet it forwards and looks up
+  // routes for every packet it sends: both scan every entry. The fingerprint
+  // and the member mask let a scan skip an entry from the entry alone,
+  // without reading its route's heap array (docs/PERFORMANCE.md).
   struct Entry {
     DsrRoute route;
-    Time last_used;  // learnt or used; expires at last_used + timeout
-    uint64_t seq;    // order of last_used updates, breaks ties between equal times
+    Time last_used;            // learnt or used; expires at last_used + timeout
+    uint64_t seq;              // order of last_used updates, breaks ties between equal times
+    uint64_t fingerprint = 0;  // RouteFingerprint(route): equal routes, equal fingerprints
+    uint64_t members = 0;      // bit MemberBit(a) set for each address a of the route
   };
+  static uint64_t RouteFingerprint(const DsrRoute& route);
+  static uint64_t MemberBit(Ipv4Address a);
+  // Recomputes the fingerprint and mask after the route changed.
+  static void Summarize(Entry& e);
   bool Expired(const Entry& e, Time now) const { return now >= e.last_used + timeout_; }
   // Index of the best entry for dst and the hop count to it, or -1.
   std::ptrdiff_t Best(Ipv4Address dst, Time now, size_t* hops) const;
