@@ -67,8 +67,8 @@ class LinkLossCache {
       // Doubles at 3/4 full (it was at 1/2): linear probing still finds most
       // keys in or next to their home slot, and a table holds 3/8 to 3/4 of
       // its slots instead of 1/4 to 1/2. Growing by half instead (any size,
-      // 1/2 to 3/4 full) took 26 % less memory at N = 1 000 but ran 7 %
-      // slower (docs/PERFORMANCE.md, "Where the memory goes").
+      // 1/2 to 3/4 full) took 20 % less peak memory in a 1-s N = 1 000 run
+      // but 7.5 % more time (docs/PERFORMANCE.md, "Where the memory goes").
       if ((size_ + 1) * 4 > slots_.size() * 3) Grow();
       size_t i = Home(rx);
       for (;;) {
